@@ -1,0 +1,16 @@
+#pragma once
+// the one setup-error type: thrown for bad files and values, caught at the command line.
+#include <stdexcept>
+#include <string>
+
+namespace amosclimb {
+
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& what) : std::runtime_error(what) {}
+};
+
+// "file:line: error: message" (line omitted when 0)
+std::string located(const std::string& file, int line, const std::string& message);
+
+}  // namespace amosclimb

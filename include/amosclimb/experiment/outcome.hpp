@@ -1,0 +1,13 @@
+#pragma once
+// how a trial ended: data, never an exception.
+#include <string>
+
+namespace amosclimb {
+
+enum class Outcome { kCompleted, kClimbed, kStuck, kFell, kTimeout, kNumericalFailure };
+
+const char* to_string(Outcome o);
+// the inverse; returns false for an unknown name
+bool outcome_from_string(const std::string& name, Outcome& out);
+
+}  // namespace amosclimb

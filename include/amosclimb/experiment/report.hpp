@@ -1,0 +1,14 @@
+#pragma once
+// json views of models and results (the only nlohmann-json user is report.cpp).
+#include <string>
+
+#include "amosclimb/experiment/trial.hpp"
+#include "amosclimb/model/robot_model.hpp"
+
+namespace amosclimb {
+
+std::string model_summary_json(const RobotModel& model);
+std::string model_summary_text(const RobotModel& model);
+std::string trial_result_json(const TrialResult& r, const std::string& scenario_name);
+
+}  // namespace amosclimb

@@ -1,0 +1,58 @@
+#pragma once
+// a scenario: everything one trial needs, as plain structs with units (loaded from yaml).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "amosclimb/control/controller.hpp"
+#include "amosclimb/sensors/sensor_suite.hpp"
+#include "amosclimb/world/config.hpp"
+
+namespace amosclimb {
+
+// the climbing step: a solid box whose front face stands `distance` ahead of the start
+struct StepObstacle {
+  double height = 0.13;    // [m]
+  double distance = 0.75;  // front face x in the world [m]
+  double width = 3.0;      // across the walking direction [m]
+  double depth = 1.2;      // along it [m]
+  double friction = 1.5;   // mu against the robot [-]
+};
+
+struct RobotStart {
+  std::string urdf;          // resolved path
+  double x = 0.0, y = 0.0;   // trunk origin [m]
+  double z = -1.0;           // trunk origin height [m]; < 0: feet just touching the ground
+  double yaw = 0.0;          // [rad]
+};
+
+// decides a climbing run's outcome from the simulated state
+struct OutcomeConfig {
+  double flip_deg = 70.0;         // |roll| or |pitch| of the rear trunk beyond this: fell
+  double settle_s = 1.0;          // on top for this long: climbed
+  double stuck_window_s = 20.0;   // no progress within this window: stuck
+  double stuck_progress_m = 0.02; // progress of the trunk x that counts
+};
+
+struct Scenario {
+  std::string source;       // the yaml file
+  std::string name;
+  double duration = 10.0;   // [s]
+  WorldConfig world;
+  std::vector<BoxObstacle> obstacles;
+  std::optional<StepObstacle> step;
+  RobotStart robot;
+  ServoConfig servo;
+  SensorsConfig sensors;
+  ControllerConfig controller;
+  OutcomeConfig outcome;
+  std::string canonical;    // the resolved yaml text, for the config hash
+};
+
+// loads and checks a scenario; overrides are "dotted.key=value" applied before checking
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// the boxes a scenario puts into the world (obstacles plus the step)
+std::vector<BoxObstacle> scenario_boxes(const Scenario& s);
+
+}  // namespace amosclimb

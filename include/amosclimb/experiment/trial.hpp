@@ -1,0 +1,59 @@
+#pragma once
+// one trial: builds its own world from the shared model, runs the control loop, observes the
+// state and decides the outcome.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "amosclimb/experiment/outcome.hpp"
+#include "amosclimb/experiment/scenario.hpp"
+#include "amosclimb/model/robot_model.hpp"
+
+namespace amosclimb {
+
+class World;
+
+struct TrialResult {
+  Outcome outcome = Outcome::kCompleted;
+  std::string message;
+  std::uint64_t seed = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  long steps = 0;
+  double max_torque_ratio = 0.0;
+  std::string max_torque_joint;
+  double trunk_height_m = 0.0;       // final rear trunk origin height
+  double trunk_height_drift_m = 0.0; // max - min after 2 s of settling
+  double max_foot_sink_m = 0.0;      // deepest foot penetration into the ground
+  bool trunk_touched_ground = false;
+  double all_feet_contact_fraction = 0.0;  // of control steps after settling
+  double distance_m = 0.0;           // forward along the start heading
+  double lateral_drift_m = 0.0;
+  double heading_change_deg = 0.0;
+  double mean_speed_mps = 0.0;
+  double time_to_climb_s = -1.0;
+  double max_pitch_deg = 0.0;
+  double max_backbone_deg = 0.0;
+  double com_elevation_m = 0.0;      // highest com z minus start com z
+  std::vector<double> final_pose;    // x y z qw qx qy qz of the rear trunk
+};
+
+struct TrialHooks {
+  // called after every control step with the world (for traces)
+  std::function<void(const World&, const std::vector<double>& row)> on_control;
+  // called at the frame rate with the world (for rendering)
+  std::function<void(const World&)> on_frame;
+  double frame_interval_s = 0.0;
+  bool want_signals = false;  // collect the trace row
+};
+
+// column names of the trace row handed to on_control
+std::vector<std::string> trace_columns(const Scenario& s);
+
+TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
+                      const TrialHooks& hooks = {});
+
+}  // namespace amosclimb

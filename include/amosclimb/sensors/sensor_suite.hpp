@@ -1,0 +1,40 @@
+#pragma once
+// all of amos ii's sensors, read from the world at the control rate into a SensorFrame.
+#include <array>
+#include <cstdint>
+
+#include "amosclimb/control/signals.hpp"
+#include "amosclimb/core/rng.hpp"
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/world/world.hpp"
+
+namespace amosclimb {
+
+struct SensorsConfig {
+  double noise = 0.0;  // uniform noise amplitude on every normalised channel (and rad on angles)
+  double contact_threshold_n = 0.5;  // normal force that counts as foot contact [N]
+};
+
+// controller joint order -> model joint index, built once per model
+struct JointLayout {
+  std::array<int, kJoints> model_index{};
+  static JointLayout from(const RobotModel& model);
+};
+
+class SensorSuite {
+ public:
+  SensorSuite(const RobotModel& model, const SensorsConfig& config, std::uint64_t seed);
+  SensorFrame read(const World& world);
+  const JointLayout& layout() const { return layout_; }
+
+ private:
+  const RobotModel& model_;
+  SensorsConfig config_;
+  JointLayout layout_;
+  std::array<const Sensor*, kLegs> fc_{};
+  std::array<const Sensor*, kLegs> ir_{};
+  std::array<const Sensor*, 2> us_{};
+  Rng rng_;
+};
+
+}  // namespace amosclimb

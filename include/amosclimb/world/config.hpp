@@ -1,0 +1,46 @@
+#pragma once
+// plain world settings with their units; defaults are the measured-stable ones (README).
+#include <string>
+#include <vector>
+
+#include "amosclimb/core/vec.hpp"
+
+namespace amosclimb {
+
+enum class StepMethod { kWorldStep, kQuickStep };
+
+struct ContactConfig {
+  double friction = 1.0;        // coulomb mu, foot/body on the ground [-]
+  double stiffness = 20000.0;   // contact spring per contact point [N/m]
+  double damping = 200.0;       // contact damper per contact point [N s/m]
+  int max_points = 4;           // contact points per geom pair
+};
+
+struct WorldConfig {
+  double dt = 0.005;            // physics step [s]
+  StepMethod step = StepMethod::kWorldStep;
+  int quickstep_iterations = 20;
+  Vec3 gravity = Vec3(0, 0, -9.81);  // [m/s^2]
+  double erp = 0.2;             // joint error reduction per step [-]
+  double cfm = 1e-6;            // joint constraint force mixing [-]
+  ContactConfig contact;
+};
+
+// a solid box on the ground (the steps and walls of a scenario)
+struct BoxObstacle {
+  std::string name = "box";
+  Vec3 size = Vec3(0.1, 0.1, 0.1);    // full extents [m]
+  Vec3 center = Vec3(0.5, 0, 0.05);   // [m]
+  double yaw = 0.0;                   // about z [rad]
+  double friction = 1.5;              // mu against the robot [-]
+};
+
+// position servo: velocity command v = gain * (target - angle), within the joint's speed limit,
+// torque within the joint's effort limit
+struct ServoConfig {
+  double gain = 40.0;  // proportional gain [1/s]
+};
+
+const char* to_string(StepMethod m);
+
+}  // namespace amosclimb

@@ -1,0 +1,69 @@
+#pragma once
+// one trial's physics: an ode world built from a RobotModel, owned and freed by this object.
+#include <array>
+#include <memory>
+#include <vector>
+
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/world/config.hpp"
+
+namespace amosclimb {
+
+enum class StepStatus { kOk, kNumericalFailure };
+
+// a collision geometry as seen from outside (renderer, tests)
+struct GeomView {
+  ShapeType type = ShapeType::kBox;
+  Vec3 size = Vec3::Zero();
+  double radius = 0.0;
+  double length = 0.0;
+  Pose pose;     // world pose of the shape
+  int link = -1;  // robot link, or -1 for an obstacle
+  int obstacle = -1;
+};
+
+// what touched the environment during the last step
+enum ContactFlags : unsigned { kTouchGround = 1u, kTouchObstacle = 2u };
+
+class World {
+ public:
+  World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
+        const std::vector<BoxObstacle>& obstacles, const Pose& base, const std::vector<double>& angles);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  // servo targets, one per model joint [rad]; clamped into the joint range
+  void set_targets(const std::vector<double>& targets);
+  StepStatus step();
+
+  double time() const;
+  const RobotModel& model() const;
+  const WorldConfig& config() const;
+  const std::vector<BoxObstacle>& obstacles() const;
+
+  double joint_angle(int joint) const;   // [rad]
+  double joint_rate(int joint) const;    // [rad/s]
+  double joint_torque(int joint) const;  // measured about the axis in the last step [N m]
+  Pose link_pose(int link) const;        // link frame in the world
+  Vec3 link_com(int link) const;
+  Vec3 link_velocity(int link) const;    // of the com [m/s]
+  Vec3 robot_com() const;
+  // normal force on a named collision shape over the last step [N]
+  double shape_normal_force(int link, const std::string& shape) const;
+  unsigned link_contacts(int link) const;  // ContactFlags of the last step
+  // lowest point of a link's sphere shapes relative to the ground below it [m] (negative = sunk)
+  double sphere_clearance(int link) const;
+
+  // distance to the first environment surface along a ray, or a negative value if none in
+  // max_range; rays see the ground and obstacles, never the robot
+  double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const;
+
+  std::vector<GeomView> geoms() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace amosclimb

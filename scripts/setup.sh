@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# installs the Debian packages amosclimb needs, then configures and builds it (Release).
+# usage: scripts/setup.sh [--with-slurm]   (as root on Debian 12; idempotent)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+packages=(cmake g++ make pkg-config libode-dev libeigen3-dev liburdfdom-dev liburdfdom-tools
+  libtinyxml-dev libyaml-cpp-dev libosmesa6-dev libgtest-dev libcli11-dev nlohmann-json3-dev
+  libfmt-dev libpng-dev python3 python3-matplotlib)
+if [[ "${1:-}" == "--with-slurm" ]]; then
+  packages+=(slurmctld slurmd slurm-client munge)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -q
+  apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${AMOSCLIMB_CMAKE_ARGS:-}
+cmake --build build -j "$(nproc)"

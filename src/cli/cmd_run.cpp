@@ -1,0 +1,71 @@
+// amosclimb run SCENARIO.yaml: one trial, a summary or json, optionally a csv trace.
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/report.hpp"
+#include "amosclimb/experiment/trace.hpp"
+#include "amosclimb/experiment/trial.hpp"
+#include "amosclimb/model/urdf_loader.hpp"
+#include "commands.hpp"
+
+namespace amosclimb::cli {
+namespace {
+
+struct RunOptions {
+  std::string scenario;
+  std::uint64_t seed = 1;
+  bool json = false;
+  std::string trace;
+  std::vector<std::string> sets;
+  std::optional<double> height;
+};
+
+int run(const RunOptions& o) {
+  std::vector<std::string> sets = o.sets;
+  if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
+  const Scenario scenario = load_scenario(o.scenario, sets);
+  const RobotModel model = load_urdf(scenario.robot.urdf);
+  std::unique_ptr<TraceWriter> trace;
+  TrialHooks hooks;
+  if (!o.trace.empty()) {
+    trace = std::make_unique<TraceWriter>(o.trace, trace_columns(scenario));
+    hooks.want_signals = true;
+    hooks.on_control = [&](const World&, const std::vector<double>& row) { trace->write(row); };
+  }
+  const TrialResult r = run_trial(model, scenario, o.seed, hooks);
+  if (trace) trace->close();
+  if (o.json) {
+    std::cout << trial_result_json(r, scenario.name) << "\n";
+  } else {
+    std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed "
+              << r.seed << "), real-time factor " << r.real_time_factor << ", max torque ratio "
+              << r.max_torque_ratio << " (" << r.max_torque_joint << ")\n";
+    if (!r.message.empty()) std::cout << "  " << r.message << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action add_run_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "run one scenario");
+  auto o = std::make_shared<RunOptions>();
+  auto height = std::make_shared<double>(0.0);
+  cmd->add_option("scenario", o->scenario, "the scenario YAML")->required();
+  cmd->add_option("--seed", o->seed, "trial seed");
+  cmd->add_flag("--json", o->json, "print the result as JSON");
+  cmd->add_option("--trace", o->trace, "write a CSV trace, one row per control step");
+  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")->allow_extra_args(false);
+  auto* h = cmd->add_option("--height", *height, "step height [m]");
+  return [o, height, h] {
+    if (h->count()) {
+      if (!(*height > 0)) throw Error("--height: error: must be a positive number of metres");
+      o->height = *height;
+    }
+    return run(*o);
+  };
+}
+
+}  // namespace amosclimb::cli

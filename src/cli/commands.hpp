@@ -1,0 +1,13 @@
+#pragma once
+// the subcommands; each registers its options on the app and runs when chosen.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace amosclimb::cli {
+
+using Action = std::function<int()>;
+
+Action add_model_command(CLI::App& app);
+Action add_run_command(CLI::App& app);
+
+}  // namespace amosclimb::cli

@@ -1,0 +1,32 @@
+#include "amosclimb/control/leg_reflexes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace amosclimb {
+
+LegShift LegReflexes::step(const LegReflexInputs& in) {
+  // forward model: a recurrent tanh neuron turning the CTr efference copy into the
+  // expected foot contact (+1 expected lift-off in swing, -1 expected contact in stance)
+  forward_ = std::tanh(0.5 * forward_ + 3.0 * in.ctr_command);
+  delta_ = in.fc - forward_;
+  if (in.swing_started) delta_star_ = 0.0;
+  if (search_.enabled && delta_ >= search_.error_threshold) delta_star_ += std::abs(delta_);
+  // elevator: ir threshold neuron, swing only, held through the swing by its self-connection
+  const double ir_drive = std::max(0.0, elevator_.gain * (in.ir - elevator_.threshold));
+  const double e_in = elevator_.enabled && in.swing ? std::min(1.0, ir_drive) : 0.0;
+  sigma_e_ = in.swing ? std::min(1.0, std::max(e_in, elevator_.hold * sigma_e_)) : 0.0;
+
+  LegShift shift;
+  if (search_.enabled) {
+    const double scale = front_ ? search_.front_scale : 1.0;
+    const double s = std::min(search_.max_shift, scale * search_.gain * delta_star_);
+    shift.ctr -= s;
+    shift.fti += s * search_.fti_ratio;
+  }
+  shift.ctr += sigma_e_ * elevator_.ctr_shift;
+  shift.fti += sigma_e_ * elevator_.fti_shift;
+  return shift;
+}
+
+}  // namespace amosclimb

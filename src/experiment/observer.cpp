@@ -1,0 +1,192 @@
+#include "observer.hpp"
+
+#include <cmath>
+
+#include "amosclimb/core/error.hpp"
+
+namespace amosclimb {
+namespace {
+
+constexpr double kRad2Deg = 180.0 / M_PI;
+constexpr double kSettle = 2.0;  // [s] before standing metrics count
+
+double yaw_of(const Pose& p) {
+  const Vec3 x = p.rotation * Vec3::UnitX();
+  return std::atan2(x.y(), x.x());
+}
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, const World& world)
+    : model_(model), scenario_(scenario) {
+  rear_ = model.link_index("trunk_rear");
+  front_ = model.link_index("trunk_front");
+  bj_ = model.joint_index("BJ");
+  if (rear_ < 0 || front_ < 0 || bj_ < 0) {
+    throw Error(located(model.source, 0, "the model needs links trunk_rear, trunk_front and joint BJ"));
+  }
+  for (int leg = 0; leg < kLegs; ++leg) {
+    tibias_.push_back(model.link_index(std::string(leg_name(leg)) + "_tibia"));
+  }
+  const Pose p = world.link_pose(rear_);
+  start_pos_ = p.position;
+  start_yaw_ = yaw_of(p);
+  start_com_z_ = world.robot_com().z();
+  max_com_z_ = start_com_z_;
+  window_start_x_ = start_pos_.x();
+}
+
+double TrialObserver::pitch_deg(const World& world) const {
+  const Vec3 x = world.link_pose(rear_).rotation * Vec3::UnitX();
+  return std::asin(std::clamp(x.z(), -1.0, 1.0)) * kRad2Deg;
+}
+
+double TrialObserver::roll_deg(const World& world) const {
+  const Vec3 y = world.link_pose(rear_).rotation * Vec3::UnitY();
+  return std::asin(std::clamp(y.z(), -1.0, 1.0)) * kRad2Deg;
+}
+
+void TrialObserver::on_control(const World& world, const SensorFrame& f) {
+  if (world.time() < kSettle) return;
+  ++control_steps_;
+  bool all = true;
+  for (double fc : f.fc) all = all && fc < 0;
+  if (all) ++all_contact_steps_;
+}
+
+void TrialObserver::on_step(const World& world) {
+  const double t = world.time();
+  for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j) {
+    const double ratio = std::abs(world.joint_torque(j)) / model_.joints[j].effort;
+    if (ratio > r_.max_torque_ratio) {
+      r_.max_torque_ratio = ratio;
+      r_.max_torque_joint = model_.joints[j].name;
+    }
+  }
+  for (int tib : tibias_) r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
+  if ((world.link_contacts(rear_) | world.link_contacts(front_)) & kTouchGround) {
+    if (!scenario_.step) r_.trunk_touched_ground = true;
+  }
+  const double z = world.link_pose(rear_).position.z();
+  if (t >= kSettle) {
+    min_z_ = std::min(min_z_, z);
+    max_z_ = std::max(max_z_, z);
+  }
+  r_.max_pitch_deg = std::max(r_.max_pitch_deg, pitch_deg(world));
+  r_.max_backbone_deg = std::max(r_.max_backbone_deg, std::abs(world.joint_angle(bj_)) * kRad2Deg);
+  max_com_z_ = std::max(max_com_z_, world.robot_com().z());
+  check_outcome(world);
+}
+
+// the whole trunk (every corner of both segments) beyond the step's edge and above its top
+bool TrialObserver::on_top(const World& world) const {
+  const StepObstacle& s = *scenario_.step;
+  for (int link : {rear_, front_}) {
+    const Pose p = world.link_pose(link);
+    for (const auto& shape : model_.links[link].shapes) {
+      if (shape.type != ShapeType::kBox) continue;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 half = 0.5 * shape.size;
+        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(), (c & 4 ? 1 : -1) * half.z());
+        const Vec3 w = p.apply(shape.origin.apply(corner));
+        if (w.x() <= s.distance || w.x() >= s.distance + s.depth) return false;
+        if (w.z() < s.height - 0.01) return false;
+      }
+    }
+  }
+  return std::abs(pitch_deg(world)) < 30.0 && std::abs(roll_deg(world)) < 30.0;
+}
+
+void TrialObserver::check_outcome(const World& world) {
+  const double t = world.time();
+  const OutcomeConfig& o = scenario_.outcome;
+  if (std::abs(pitch_deg(world)) > o.flip_deg || std::abs(roll_deg(world)) > o.flip_deg ||
+      world.link_pose(rear_).position.z() < -0.05) {
+    r_.outcome = Outcome::kFell;
+    r_.message = "the trunk rolled or pitched over";
+    decided_ = true;
+    return;
+  }
+  if (!scenario_.step) return;
+  if (on_top(world)) {
+    if (on_top_since_ < 0) on_top_since_ = t;
+    if (t - on_top_since_ >= o.settle_s) {
+      r_.outcome = Outcome::kClimbed;
+      r_.time_to_climb_s = on_top_since_;
+      decided_ = true;
+    }
+    return;
+  }
+  on_top_since_ = -1.0;
+  if (t - window_start_t_ >= o.stuck_window_s) {
+    const double x = world.link_pose(rear_).position.x();
+    if (x - window_start_x_ < o.stuck_progress_m) {
+      r_.outcome = Outcome::kStuck;
+      r_.message = "no forward progress for " + std::to_string(o.stuck_window_s) + " s";
+      decided_ = true;
+    }
+    window_start_t_ = t;
+    window_start_x_ = x;
+  }
+}
+
+void TrialObserver::numerical_failure(const World& world) {
+  r_.outcome = Outcome::kNumericalFailure;
+  r_.message = "non-finite or runaway body state at t = " + std::to_string(world.time()) + " s";
+  decided_ = true;
+}
+
+TrialResult TrialObserver::finish(const World& world) {
+  TrialResult r = r_;
+  r.sim_time_s = world.time();
+  if (!decided_) r.outcome = scenario_.step ? Outcome::kTimeout : Outcome::kCompleted;
+  if (r.outcome == Outcome::kNumericalFailure) return r;
+  const Pose p = world.link_pose(rear_);
+  const Vec3 d = p.position - start_pos_;
+  const Vec3 heading(std::cos(start_yaw_), std::sin(start_yaw_), 0.0);
+  r.distance_m = d.dot(heading);
+  r.lateral_drift_m = std::abs(d.x() * -heading.y() + d.y() * heading.x());
+  r.heading_change_deg = wrap(yaw_of(p) - start_yaw_) * kRad2Deg;
+  r.mean_speed_mps = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
+  r.trunk_height_m = p.position.z();
+  r.trunk_height_drift_m = max_z_ >= min_z_ ? max_z_ - min_z_ : 0.0;
+  r.all_feet_contact_fraction = control_steps_ ? double(all_contact_steps_) / control_steps_ : 0.0;
+  r.com_elevation_m = max_com_z_ - start_com_z_;
+  r.final_pose = {p.position.x(), p.position.y(), p.position.z(), p.rotation.w(),
+                  p.rotation.x(), p.rotation.y(), p.rotation.z()};
+  return r;
+}
+
+void TrialObserver::state_names(std::vector<std::string>& n) {
+  for (const char* k : {"trunk_x", "trunk_y", "trunk_z", "pitch_deg", "roll_deg", "bj_deg", "com_z"}) {
+    n.emplace_back(k);
+  }
+  for (int leg = 0; leg < kLegs; ++leg) {
+    n.push_back(std::string("foot_x_") + leg_name(leg));
+    n.push_back(std::string("foot_z_") + leg_name(leg));
+  }
+}
+
+void TrialObserver::state_values(const World& world, std::vector<double>& v) const {
+  const Pose p = world.link_pose(rear_);
+  v.push_back(p.position.x());
+  v.push_back(p.position.y());
+  v.push_back(p.position.z());
+  v.push_back(pitch_deg(world));
+  v.push_back(roll_deg(world));
+  v.push_back(world.joint_angle(bj_) * kRad2Deg);
+  v.push_back(world.robot_com().z());
+  for (int tib : tibias_) {
+    const Pose t = world.link_pose(tib);
+    Vec3 foot = t.position;
+    for (const auto& s : model_.links[tib].shapes) {
+      if (s.type == ShapeType::kSphere) foot = t.apply(s.origin.position);
+    }
+    v.push_back(foot.x());
+    v.push_back(foot.z());
+  }
+}
+
+}  // namespace amosclimb

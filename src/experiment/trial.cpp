@@ -1,0 +1,139 @@
+// the trial loop: physics at world.dt, sensors and controller at the control rate,
+// observers of the state after every step.
+#include "amosclimb/experiment/trial.hpp"
+
+#include <ode/ode.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "amosclimb/control/controller.hpp"
+#include "amosclimb/sensors/sensor_suite.hpp"
+#include "amosclimb/world/world.hpp"
+#include "observer.hpp"
+
+namespace amosclimb {
+namespace {
+
+
+// joint angles of the stance posture in model order
+std::vector<double> start_angles(const RobotModel& model, const JointLayout& layout,
+                                 const MotorCommand& posture) {
+  std::vector<double> angles(model.joints.size(), 0.0);
+  for (int id = 0; id < kJoints; ++id) angles[layout.model_index[id]] = posture.target[id];
+  return angles;
+}
+
+// trunk height at which the lowest foot just touches the ground
+double standing_height(const RobotModel& model, const std::vector<double>& angles) {
+  const auto poses = model.link_poses(angles);
+  double lowest = 0.0;
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    for (const auto& s : model.links[i].shapes) {
+      if (s.type != ShapeType::kSphere) continue;
+      lowest = std::min(lowest, poses[i].apply(s.origin.position).z() - s.radius);
+    }
+  }
+  return -lowest + 0.0005;
+}
+
+std::vector<double> to_model_order(const MotorCommand& cmd, const JointLayout& layout, size_t n) {
+  std::vector<double> t(n, 0.0);
+  for (int id = 0; id < kJoints; ++id) t[layout.model_index[id]] = cmd.target[id];
+  return t;
+}
+
+void append_row(std::vector<double>& row, const SensorFrame& f, const MotorCommand& cmd,
+                const Controller& controller, const World& world, const JointLayout& layout,
+                const TrialObserver& obs) {
+  row.clear();
+  row.push_back(f.time);
+  for (int id = 0; id < kJoints; ++id) {
+    row.push_back(cmd.target[id]);
+    row.push_back(f.joint_angle[id]);
+    row.push_back(world.joint_torque(layout.model_index[id]));
+  }
+  for (int leg = 0; leg < kLegs; ++leg) {
+    row.push_back(f.fc[leg]);
+    row.push_back(f.foot_force[leg]);
+    row.push_back(f.ir[leg]);
+  }
+  row.push_back(f.us[0]);
+  row.push_back(f.us[1]);
+  controller.signal_values(row);
+  obs.state_values(world, row);
+}
+
+}  // namespace
+
+std::vector<std::string> trace_columns(const Scenario& s) {
+  std::vector<std::string> c{"time"};
+  for (int id = 0; id < kJoints; ++id) {
+    const std::string j = joint_name(id);
+    c.push_back("target_" + j);
+    c.push_back("angle_" + j);
+    c.push_back("torque_" + j);
+  }
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const std::string l = leg_name(leg);
+    c.push_back("fc_" + l);
+    c.push_back("force_" + l);
+    c.push_back("ir_" + l);
+  }
+  c.push_back("us_left");
+  c.push_back("us_right");
+  make_controller(s.controller)->signal_names(c);
+  TrialObserver::state_names(c);
+  return c;
+}
+
+TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
+                      const TrialHooks& hooks) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  dRandSetSeed(static_cast<unsigned long>(seed & 0xffffffffUL));
+  SensorSuite sensors(model, scenario.sensors, seed);
+  const JointLayout& layout = sensors.layout();
+  auto controller = make_controller(scenario.controller);
+  const auto angles = start_angles(model, layout, stance_posture(scenario.controller.motors));
+  const double z = scenario.robot.z >= 0 ? scenario.robot.z : standing_height(model, angles);
+  const Pose base{Vec3(scenario.robot.x, scenario.robot.y, z),
+                  Quat(Eigen::AngleAxisd(scenario.robot.yaw, Vec3::UnitZ()))};
+  World world(model, scenario.world, scenario.servo, scenario_boxes(scenario), base, angles);
+  TrialObserver obs(model, scenario, world);
+
+  const int every = static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
+  const long total = std::lround(scenario.duration / scenario.world.dt);
+  std::vector<double> row;
+  double next_frame = 0.0;
+  long step = 0;
+  for (; step < total && !obs.decided(); ++step) {
+    if (step % every == 0) {
+      const SensorFrame f = sensors.read(world);
+      const MotorCommand cmd = controller->step(f);
+      world.set_targets(to_model_order(cmd, layout, model.joints.size()));
+      obs.on_control(world, f);
+      if (hooks.on_control) {
+        if (hooks.want_signals) append_row(row, f, cmd, *controller, world, layout, obs);
+        hooks.on_control(world, row);
+      }
+    }
+    if (hooks.on_frame && world.time() + 1e-9 >= next_frame) {
+      hooks.on_frame(world);
+      next_frame += hooks.frame_interval_s;
+    }
+    if (world.step() == StepStatus::kNumericalFailure) {
+      obs.numerical_failure(world);
+      ++step;
+      break;
+    }
+    obs.on_step(world);
+  }
+  TrialResult r = obs.finish(world);
+  r.seed = seed;
+  r.steps = step;
+  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  return r;
+}
+
+}  // namespace amosclimb

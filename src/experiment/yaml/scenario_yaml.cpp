@@ -1,0 +1,226 @@
+// scenario files: strict yaml into the plain Scenario struct.
+#include <filesystem>
+#include <fstream>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/scenario.hpp"
+#include "strict_reader.hpp"
+
+namespace amosclimb {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
+  ContactConfig c;
+  c.friction = m.non_negative("friction", d.friction);
+  c.stiffness = m.positive("stiffness", d.stiffness);
+  c.damping = m.non_negative("damping", d.damping);
+  c.max_points = m.integer("max_points", d.max_points);
+  if (c.max_points < 1 || c.max_points > 8) m.fail("max_points", "must be 1..8");
+  m.finish();
+  return c;
+}
+
+BoxObstacle read_box(const YAML::Node& n, const std::string& file, int index) {
+  StrictMap m(n, file, "world.obstacles[" + std::to_string(index) + "]");
+  BoxObstacle b;
+  b.name = m.text("name", "box" + std::to_string(index));
+  b.size = m.vec3("size", b.size);
+  if (b.size.minCoeff() <= 0) m.fail("size", "must be positive");
+  b.center = m.vec3("center", b.center);
+  b.yaw = m.number("yaw_deg", 0.0) * kDeg;
+  b.friction = m.non_negative("friction", b.friction);
+  m.finish();
+  return b;
+}
+
+StepObstacle read_step(StrictMap m) {
+  StepObstacle s;
+  s.height = m.number("height", s.height);
+  if (!(s.height > 0)) m.fail("height", "must be positive");
+  s.distance = m.positive("distance", s.distance);
+  s.width = m.positive("width", s.width);
+  s.depth = m.positive("depth", s.depth);
+  s.friction = m.non_negative("friction", s.friction);
+  m.finish();
+  return s;
+}
+
+void read_world(StrictMap m, Scenario& s) {
+  WorldConfig& w = s.world;
+  w.dt = m.positive("dt", w.dt);
+  if (w.dt > 0.02) m.fail("dt", "must be at most 0.02 s");
+  w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep" ? StepMethod::kQuickStep
+                                                                                      : StepMethod::kWorldStep;
+  w.quickstep_iterations = m.integer("quickstep_iterations", w.quickstep_iterations);
+  if (w.quickstep_iterations < 1) m.fail("quickstep_iterations", "must be at least 1");
+  w.gravity = m.vec3("gravity", w.gravity);
+  w.erp = m.positive("erp", w.erp);
+  w.cfm = m.positive("cfm", w.cfm);
+  w.contact = read_contact(m.map("contact"), w.contact);
+  int i = 0;
+  for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(n, m.file(), i++));
+  if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));
+  m.finish();
+}
+
+void read_robot(StrictMap m, Scenario& s) {
+  const std::string urdf = m.text("urdf", "");
+  if (urdf.empty()) m.fail("urdf", "is required");
+  const auto base = std::filesystem::path(s.source).parent_path();
+  s.robot.urdf = std::filesystem::path(urdf).is_absolute() ? urdf : (base / urdf).lexically_normal().string();
+  StrictMap start = m.map("start");
+  s.robot.x = start.number("x", 0.0);
+  s.robot.y = start.number("y", 0.0);
+  s.robot.z = start.number("z", -1.0);
+  s.robot.yaw = start.number("yaw_deg", 0.0) * kDeg;
+  start.finish();
+  m.finish();
+}
+
+void read_searching(StrictMap m, SearchingConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.error_threshold = m.non_negative("error_threshold", c.error_threshold);
+  c.gain = m.non_negative("gain", c.gain);
+  c.fti_ratio = m.number("fti_ratio", c.fti_ratio);
+  c.max_shift = m.non_negative("max_shift", c.max_shift);
+  c.front_scale = m.non_negative("front_scale", c.front_scale);
+  m.finish();
+}
+
+void read_elevator(StrictMap m, ElevatorConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.threshold = m.non_negative("threshold", c.threshold);
+  c.gain = m.non_negative("gain", c.gain);
+  c.ctr_shift = m.number("ctr_shift", c.ctr_shift);
+  c.fti_shift = m.number("fti_shift", c.fti_shift);
+  c.hold = m.non_negative("hold", c.hold);
+  m.finish();
+}
+
+void read_bjc(StrictMap m, BjcConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.c = m.number("c", c.c);
+  c.a = m.number("a", c.a);
+  c.b = m.number("b", c.b);
+  c.up_threshold = m.number("up_threshold", c.up_threshold);
+  if (c.up_threshold < 0 || c.up_threshold >= 1) m.fail("up_threshold", "must be in [0, 1)");
+  c.contact_lowpass = m.non_negative("contact_lowpass", c.contact_lowpass);
+  c.search_threshold = m.number("search_threshold", c.search_threshold);
+  if (c.search_threshold < 0 || c.search_threshold >= 1) m.fail("search_threshold", "must be in [0, 1)");
+  c.leak = m.non_negative("leak", c.leak);
+  if (c.leak >= 1) m.fail("leak", "must be below 1");
+  c.normalise_gain = m.non_negative("normalise_gain", c.normalise_gain);
+  m.finish();
+}
+
+void read_us(StrictMap m, UsPreprocessingConfig& c) {
+  c.enabled = m.boolean("enabled", c.enabled);
+  c.w_input = m.number("w_input", c.w_input);
+  c.w_self = m.number("w_self", c.w_self);
+  c.bias = m.number("bias", c.bias);
+  m.finish();
+}
+
+JointMap read_joint_map(StrictMap m, const JointMap& d) {
+  JointMap j{m.number("mid_deg", d.mid), m.number("half_deg", d.half)};
+  m.finish();
+  return j;
+}
+
+void read_motors(StrictMap m, MotorMappingConfig& c) {
+  c.tc_front = read_joint_map(m.map("tc_front"), c.tc_front);
+  c.tc_middle = read_joint_map(m.map("tc_middle"), c.tc_middle);
+  c.tc_hind = read_joint_map(m.map("tc_hind"), c.tc_hind);
+  c.ctr = read_joint_map(m.map("ctr"), c.ctr);
+  c.fti = read_joint_map(m.map("fti"), c.fti);
+  c.bj = read_joint_map(m.map("bj"), c.bj);
+  m.finish();
+}
+
+Gait parse_gait(const std::string& g) {
+  return g == "tripod" ? Gait::kTripod : g == "tetrapod" ? Gait::kTetrapod : Gait::kWave;
+}
+
+void read_controller(StrictMap m, ControllerConfig& c) {
+  c.type = m.choice("type", "climbing", {"stand", "climbing"}) == "stand" ? ControllerType::kStand
+                                                                          : ControllerType::kClimbing;
+  c.rate_hz = m.positive("rate_hz", c.rate_hz);
+  const auto nlc = gait_defaults(parse_gait(m.choice("gait", "wave", {"wave", "tetrapod", "tripod"})));
+  c.nlc = nlc;
+  StrictMap cpg = m.map("cpg");
+  c.nlc.cpg.mi = cpg.number("mi", nlc.cpg.mi);
+  if (c.nlc.cpg.mi < 0 || c.nlc.cpg.mi > 0.5) cpg.fail("mi", "must be in [0, 0.5]");
+  c.nlc.cpg.pp_threshold = cpg.number("pp_threshold", nlc.cpg.pp_threshold);
+  cpg.finish();
+  c.nlc.delay_steps = m.integer("delay_steps", nlc.delay_steps);
+  if (c.nlc.delay_steps < 0 || c.nlc.delay_steps > 200) m.fail("delay_steps", "must be 0..200");
+  c.nlc.steer_left = m.number("steer_left", 1.0);
+  c.nlc.steer_right = m.number("steer_right", 1.0);
+  c.nlc.phase_switch = m.number("phase_switch", 0.0);
+  c.nlc.initial_phase = m.number("initial_phase_deg", 0.0) * kDeg;
+  read_us(m.map("us_preprocessing"), c.us_preprocessing);
+  read_bjc(m.map("bjc"), c.bjc);
+  StrictMap lrc = m.map("lrc");
+  read_searching(lrc.map("searching"), c.searching);
+  read_elevator(lrc.map("elevator"), c.elevator);
+  lrc.finish();
+  read_motors(m.map("motors"), c.motors);
+  m.finish();
+}
+
+void read_outcome(StrictMap m, OutcomeConfig& o) {
+  o.flip_deg = m.positive("flip_deg", o.flip_deg);
+  o.settle_s = m.non_negative("settle_s", o.settle_s);
+  o.stuck_window_s = m.positive("stuck_window_s", o.stuck_window_s);
+  o.stuck_progress_m = m.non_negative("stuck_progress_m", o.stuck_progress_m);
+  m.finish();
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(path)) throw Error(located(path, 0, "cannot open the scenario file"));
+  YAML::Node root = load_yaml_file(path);
+  apply_overrides(root, overrides);
+  Scenario s;
+  s.source = path;
+  StrictMap top(root, path, "");
+  s.name = top.text("name", std::filesystem::path(path).stem().string());
+  s.duration = top.positive("duration", s.duration);
+  read_world(top.map("world"), s);
+  read_robot(top.map("robot"), s);
+  StrictMap servo = top.map("servo");
+  s.servo.gain = servo.positive("gain", s.servo.gain);
+  servo.finish();
+  StrictMap sensors = top.map("sensors");
+  s.sensors.noise = sensors.non_negative("noise", s.sensors.noise);
+  sensors.finish();
+  read_controller(top.map("controller"), s.controller);
+  read_outcome(top.map("outcome"), s.outcome);
+  top.finish();
+  const double every = 1.0 / (s.controller.rate_hz * s.world.dt);
+  if (std::abs(every - std::round(every)) > 1e-6 || every < 1) {
+    throw Error(located(path, 0, "controller.rate_hz must divide the physics rate 1/world.dt"));
+  }
+  YAML::Emitter out;
+  out << root;
+  s.canonical = out.c_str();
+  return s;
+}
+
+std::vector<BoxObstacle> scenario_boxes(const Scenario& s) {
+  std::vector<BoxObstacle> boxes = s.obstacles;
+  if (s.step) {
+    BoxObstacle b;
+    b.name = "step";
+    b.size = Vec3(s.step->depth, s.step->width, s.step->height);
+    b.center = Vec3(s.step->distance + s.step->depth / 2, 0.0, s.step->height / 2);
+    b.friction = s.step->friction;
+    boxes.push_back(b);
+  }
+  return boxes;
+}
+
+}  // namespace amosclimb

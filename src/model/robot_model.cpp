@@ -1,0 +1,64 @@
+#include "amosclimb/model/robot_model.hpp"
+
+#include "amosclimb/core/error.hpp"
+
+namespace amosclimb {
+
+int RobotModel::link_index(const std::string& name) const {
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (links[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int RobotModel::joint_index(const std::string& name) const {
+  for (size_t i = 0; i < joints.size(); ++i) {
+    if (joints[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+double RobotModel::total_mass() const {
+  double m = 0.0;
+  for (const auto& l : links) m += l.mass;
+  return m;
+}
+
+std::vector<Pose> RobotModel::link_poses(const std::vector<double>& angles) const {
+  std::vector<Pose> poses(links.size());
+  for (size_t i = 0; i < links.size(); ++i) {
+    const int j = links[i].parent_joint;
+    if (j < 0) continue;
+    const Joint& joint = joints[j];
+    const double a = j < static_cast<int>(angles.size()) ? angles[j] : 0.0;
+    const Pose rotate{Vec3::Zero(), Quat(Eigen::AngleAxisd(a, joint.axis))};
+    poses[i] = poses[joint.parent_link] * joint.origin * rotate;
+  }
+  return poses;
+}
+
+double RobotModel::leg_length(const std::string& leg) const {
+  const int tc = joint_index(leg + "_TC");
+  const int ctr = joint_index(leg + "_CTr");
+  const int fti = joint_index(leg + "_FTi");
+  if (tc < 0 || ctr < 0 || fti < 0) throw Error("model has no leg '" + leg + "'");
+  // the foot tip: the farthest point of the foot sphere along the tibia
+  const Link& tibia = links[joints[fti].child_link];
+  double tip = 0.0;
+  for (const auto& s : tibia.shapes) {
+    if (s.type == ShapeType::kSphere) tip = std::max(tip, s.origin.position.norm() + s.radius);
+  }
+  // table i counts femur and tibia (6 + 11.5 cm); the 3.5 cm coxa is the hip, not the leg
+  return joints[fti].origin.position.norm() + tip;
+}
+
+const char* to_string(SensorType type) {
+  switch (type) {
+    case SensorType::kContact: return "contact";
+    case SensorType::kInfrared: return "infrared";
+    case SensorType::kUltrasonic: return "ultrasonic";
+  }
+  return "?";
+}
+
+}  // namespace amosclimb

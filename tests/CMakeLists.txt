@@ -1,0 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test binary per source folder; each test file is a suite
+function(amosclimb_test name)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
+  add_executable(test_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+                             ${CMAKE_SOURCE_DIR}/src)
+  target_compile_definitions(test_${name} PRIVATE
+    AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    AMOSCLIMB_BINARY="$<TARGET_FILE:amosclimb>")
+  target_link_libraries(test_${name} PRIVATE amosclimb_core GTest::gtest_main)
+  add_dependencies(test_${name} amosclimb)
+  amosclimb_warnings(test_${name})
+  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(folder model world sensors control experiment cli)
+  amosclimb_test(${folder})
+endforeach()
