@@ -13,4 +13,9 @@ double servo_velocity(double target, double angle, double gain, double max_veloc
   return std::clamp(v, -no_overshoot, no_overshoot);
 }
 
+double servo_torque_limit(double error, const ServoConfig& servo, double effort) {
+  if (servo.stiffness <= 0) return effort;
+  return std::min(effort, servo.holding + servo.stiffness * std::abs(error));
+}
+
 }  // namespace amosclimb

@@ -58,6 +58,9 @@ struct World::Impl {
   std::vector<Vec3> com_offsets;  // link com in the link frame
   std::vector<dJointID> hinges;
   std::vector<dJointFeedback> hinge_feedback;
+  std::vector<Vec3> hinge_lever;   // anchor minus child com, before the step
+  std::vector<Vec3> hinge_axis;    // world axis before the step
+  std::vector<double> hinge_torque;  // measured axial torque of the last step
   std::vector<dGeomID> robot_geoms;
   std::vector<GeomTag> robot_tags;
   std::vector<dGeomID> env_geoms;
@@ -175,6 +178,9 @@ struct World::Impl {
   void create_joints() {
     const auto zero = model.link_poses({});
     hinge_feedback.resize(model.joints.size());
+    hinge_lever.assign(model.joints.size(), Vec3::Zero());
+    hinge_axis.assign(model.joints.size(), Vec3::UnitZ());
+    hinge_torque.assign(model.joints.size(), 0.0);
     for (size_t j = 0; j < model.joints.size(); ++j) {
       const Joint& jt = model.joints[j];
       dJointID h = dJointCreateHinge(world, nullptr);
@@ -241,6 +247,26 @@ struct World::Impl {
       const double angle = dJointGetHingeAngle(hinges[j]);
       const double v = servo_velocity(targets[j], angle, servo.gain, jt.velocity, config.dt);
       dJointSetHingeParam(hinges[j], dParamVel, v);
+      dJointSetHingeParam(hinges[j], dParamFMax, servo_torque_limit(targets[j] - angle, servo, jt.effort));
+    }
+  }
+
+  // the feedback forces act on the pre-step geometry: keep it for the torque readout
+  void remember_geometry() {
+    for (size_t j = 0; j < hinges.size(); ++j) {
+      dVector3 anchor, axis;
+      dJointGetHingeAnchor2(hinges[j], anchor);
+      dJointGetHingeAxis(hinges[j], axis);
+      hinge_lever[j] = to_vec(anchor) - to_vec(dBodyGetPosition(dJointGetBody(hinges[j], 1)));
+      hinge_axis[j] = to_vec(axis);
+    }
+  }
+
+  void read_joint_torques() {
+    for (size_t j = 0; j < hinges.size(); ++j) {
+      const dJointFeedback& fb = hinge_feedback[j];
+      const Vec3 torque = to_vec(fb.t2) - hinge_lever[j].cross(to_vec(fb.f2));
+      hinge_torque[j] = -torque.dot(hinge_axis[j]);
     }
   }
 
@@ -304,6 +330,7 @@ StepStatus World::step() {
   dSpaceCollide2(reinterpret_cast<dGeomID>(w.robot_space), reinterpret_cast<dGeomID>(w.env_space), &w,
                  &Impl::near_callback);
   w.apply_servos();
+  w.remember_geometry();
   if (w.config.step == StepMethod::kQuickStep) {
     dWorldSetQuickStepNumIterations(w.world, w.config.quickstep_iterations);
     dWorldQuickStep(w.world, w.config.dt);
@@ -311,6 +338,7 @@ StepStatus World::step() {
     dWorldStep(w.world, w.config.dt);
   }
   w.read_foot_forces();
+  w.read_joint_torques();
   dJointGroupEmpty(w.contact_group);
   w.time += w.config.dt;
   return w.finite_state() ? StepStatus::kOk : StepStatus::kNumericalFailure;
@@ -324,18 +352,7 @@ const std::vector<BoxObstacle>& World::obstacles() const { return impl_->obstacl
 double World::joint_angle(int joint) const { return dJointGetHingeAngle(impl_->hinges[joint]); }
 double World::joint_rate(int joint) const { return dJointGetHingeAngleRate(impl_->hinges[joint]); }
 
-double World::joint_torque(int joint) const {
-  // the axial torque the hinge put on its child, taken about the anchor
-  const dJointID h = impl_->hinges[joint];
-  const dJointFeedback& fb = impl_->hinge_feedback[joint];
-  dVector3 anchor, axis;
-  dJointGetHingeAnchor2(h, anchor);
-  dJointGetHingeAxis(h, axis);
-  const dBodyID child = dJointGetBody(h, 1);
-  const Vec3 lever = to_vec(anchor) - to_vec(dBodyGetPosition(child));
-  const Vec3 torque = to_vec(fb.t2) - lever.cross(to_vec(fb.f2));
-  return -torque.dot(to_vec(axis));
-}
+double World::joint_torque(int joint) const { return impl_->hinge_torque[joint]; }
 
 Pose World::link_pose(int link) const {
   const dBodyID b = impl_->bodies[link];

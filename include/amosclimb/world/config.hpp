@@ -37,8 +37,11 @@ struct BoxObstacle {
 
 // position servo: velocity command v = gain * (target - angle), within the joint's speed limit,
 // torque within the joint's effort limit
+// torque within min(effort, holding + stiffness * |error|): compliant near the target
 struct ServoConfig {
-  double gain = 40.0;  // proportional gain [1/s]
+  double gain = 40.0;       // velocity per position error [1/s]
+  double stiffness = 60.0;  // torque per position error [N m/rad] (2.9 N m at 2.8 deg); 0 = full effort
+  double holding = 0.2;     // torque available at zero error [N m]
 };
 
 const char* to_string(StepMethod m);

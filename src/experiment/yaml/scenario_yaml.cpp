@@ -193,6 +193,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   read_robot(top.map("robot"), s);
   StrictMap servo = top.map("servo");
   s.servo.gain = servo.positive("gain", s.servo.gain);
+  s.servo.stiffness = servo.non_negative("stiffness", s.servo.stiffness);
+  s.servo.holding = servo.non_negative("holding", s.servo.holding);
   servo.finish();
   StrictMap sensors = top.map("sensors");
   s.sensors.noise = sensors.non_negative("noise", s.sensors.noise);
