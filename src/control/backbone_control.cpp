@@ -14,7 +14,7 @@ double BackboneControl::step(const BjcInputs& in) {
   front_ = k.contact_lowpass * front_ + (1 - k.contact_lowpass) * in.front_no_contact;
   middle_ = k.contact_lowpass * middle_ + (1 - k.contact_lowpass) * in.middle_no_contact;
   // behaviour neurons, each inhibited (c) by those above it in the hierarchy
-  const double up = linear_threshold(in.us - k.up_threshold) / (1 - k.up_threshold);
+  const double up = std::min(1.0, linear_threshold(k.up_gain * (in.us - k.up_threshold)));
   const double up_on = up > 0 ? 1.0 : 0.0;
   const double sd = linear_threshold(front_ - k.search_threshold + k.c * up_on);
   const double sd_on = sd > 0 ? 1.0 : 0.0;

@@ -6,9 +6,12 @@
 namespace amosclimb {
 
 LegShift LegReflexes::step(const LegReflexInputs& in) {
-  // forward model: a recurrent tanh neuron turning the CTr efference copy into the
+  // forward model: a chain of linear neurons (one step each: the servo and touch-down
+  // latency) into a recurrent tanh neuron that turns the CTr efference copy into the
   // expected foot contact (+1 expected lift-off in swing, -1 expected contact in stance)
-  forward_ = std::tanh(0.5 * forward_ + 3.0 * in.ctr_command);
+  efference_.push_back(in.ctr_command);
+  while (static_cast<int>(efference_.size()) > search_.forward_delay + 1) efference_.pop_front();
+  forward_ = std::tanh(0.5 * forward_ + 3.0 * efference_.front());
   delta_ = in.fc - forward_;
   if (in.swing_started) delta_star_ = 0.0;
   if (search_.enabled && delta_ >= search_.error_threshold) delta_star_ += std::abs(delta_);

@@ -64,6 +64,23 @@ void append_row(std::vector<double>& row, const SensorFrame& f, const MotorComma
   obs.state_values(world, row);
 }
 
+// frame k is due at simulated time k * interval; a full-length trial gets exactly
+// round(duration / interval) frames, a shorter one those due by its end
+struct FrameClock {
+  const TrialHooks& hooks;
+  double interval;
+  long count;
+  long next = 0;
+
+  void emit_due(const World& world, bool all_remaining = false) {
+    if (!hooks.on_frame) return;
+    while (next < count && (all_remaining || world.time() + 1e-9 >= next * interval)) {
+      hooks.on_frame(world);
+      ++next;
+    }
+  }
+};
+
 }  // namespace
 
 std::vector<std::string> trace_columns(const Scenario& s) {
@@ -104,7 +121,8 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   const int every = static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
   const long total = std::lround(scenario.duration / scenario.world.dt);
   std::vector<double> row;
-  double next_frame = 0.0;
+  const double frame_interval = hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
+  FrameClock frames{hooks, frame_interval, std::lround(scenario.duration / frame_interval)};
   long step = 0;
   for (; step < total && !obs.decided(); ++step) {
     if (step % every == 0) {
@@ -117,10 +135,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
         hooks.on_control(world, row);
       }
     }
-    if (hooks.on_frame && world.time() + 1e-9 >= next_frame) {
-      hooks.on_frame(world);
-      next_frame += hooks.frame_interval_s;
-    }
+    frames.emit_due(world);
     if (world.step() == StepStatus::kNumericalFailure) {
       obs.numerical_failure(world);
       ++step;
@@ -128,6 +143,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
     }
     obs.on_step(world);
   }
+  frames.emit_due(world, step == total);
   TrialResult r = obs.finish(world);
   r.seed = seed;
   r.steps = step;

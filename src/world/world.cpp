@@ -218,9 +218,12 @@ struct World::Impl {
     const int n = dCollide(a, b, std::min(config.contact.max_points, 8), points, sizeof(dContactGeom));
     if (n == 0) return;
     contact_flags[robot->link] |= env->ground ? kTouchGround : kTouchObstacle;
-    const double mu = env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
+    // feet are rubber spheres; every other robot shape is a smooth shell
+    const bool foot = model.links[robot->link].shapes[robot->shape].type == ShapeType::kSphere;
+    const double surface = env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
+    const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
     const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
-    const bool senses = model.links[robot->link].shapes[robot->shape].type == ShapeType::kSphere;
+    const bool senses = foot;
     for (int i = 0; i < n; ++i) {
       dContact contact{};
       contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;

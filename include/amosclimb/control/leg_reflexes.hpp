@@ -1,4 +1,5 @@
 #pragma once
+#include <deque>
 // leg reflex control (paper Fig. 4), one module per leg: the searching reflex with its forward
 // model, and the elevator reflex on the infrared sensor (swing only).
 namespace amosclimb {
@@ -7,9 +8,10 @@ struct SearchingConfig {
   bool enabled = true;
   double error_threshold = 0.15;  // Delta >= this accumulates (paper)
   double gain = 0.04;             // CTr signal shift per unit of Delta* (down)
+  int forward_delay = 5;          // forward model latency: command to expected touch-down [steps]
   double fti_ratio = 1.0;         // FTi shift per CTr shift (keeps the tibia near vertical)
   double max_shift = 2.5;         // largest CTr signal shift
-  double front_scale = 1.0;       // front legs' share (the public code halved it)
+  double front_scale = 0.5;       // front legs share (halved, as in the public code)
 };
 
 struct ElevatorConfig {
@@ -17,8 +19,8 @@ struct ElevatorConfig {
   double threshold = 0.01;  // ir threshold neuron (paper)
   double gain = 40.0;       // threshold neuron slope onto sigma_e
   double ctr_shift = 1.5;   // CTr signal shift at full sigma_e (up)
-  double fti_shift = 2.0;   // FTi signal shift at full sigma_e (up)
-  double hold = 0.7;        // sigma_e self-connection: keeps the lift through the swing
+  double fti_shift = 8.0;   // FTi signal shift at full sigma_e (up)
+  double hold = 1.0;        // sigma_e self-connection: the lift lasts the rest of the swing
 };
 
 struct LegReflexInputs {
@@ -49,6 +51,7 @@ class LegReflexes {
   SearchingConfig search_;
   ElevatorConfig elevator_;
   bool front_;
+  std::deque<double> efference_;  // the forward model's delay chain
   double forward_ = -1.0;
   double delta_ = 0.0;
   double delta_star_ = 0.0;

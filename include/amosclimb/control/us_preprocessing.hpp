@@ -5,9 +5,11 @@ namespace amosclimb {
 
 struct UsPreprocessingConfig {
   bool enabled = true;
-  double w_input = 7.0;  // from the stronger of the two us signals
+  // switches on near us = 0.39 (24 cm) and, with the echo gone, passes the saddle-node
+  // ghost of its lost upper state slowly: about 1.5 s more on (see the unit test)
+  double w_input = 4.8;  // from the stronger of the two us signals
   double w_self = 7.0;   // recurrent weight (> 4 makes the neuron bistable)
-  double bias = -7.0;
+  double bias = -4.24;
 };
 
 class UsPreprocessing {

@@ -10,7 +10,8 @@ namespace amosclimb {
 enum class StepMethod { kWorldStep, kQuickStep };
 
 struct ContactConfig {
-  double friction = 1.0;        // coulomb mu, foot/body on the ground [-]
+  double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
+  double body_friction = 0.35;  // mu cap for the smooth trunk and leg shells on anything [-]
   double stiffness = 20000.0;   // contact spring per contact point [N/m]
   double damping = 200.0;       // contact damper per contact point [N s/m]
   int max_points = 4;           // contact points per geom pair

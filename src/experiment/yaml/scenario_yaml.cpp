@@ -14,6 +14,7 @@ constexpr double kDeg = M_PI / 180.0;
 ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
   ContactConfig c;
   c.friction = m.non_negative("friction", d.friction);
+  c.body_friction = m.non_negative("body_friction", d.body_friction);
   c.stiffness = m.positive("stiffness", d.stiffness);
   c.damping = m.non_negative("damping", d.damping);
   c.max_points = m.integer("max_points", d.max_points);
@@ -83,6 +84,8 @@ void read_searching(StrictMap m, SearchingConfig& c) {
   c.enabled = m.boolean("enabled", c.enabled);
   c.error_threshold = m.non_negative("error_threshold", c.error_threshold);
   c.gain = m.non_negative("gain", c.gain);
+  c.forward_delay = m.integer("forward_delay", c.forward_delay);
+  if (c.forward_delay < 0 || c.forward_delay > 20) m.fail("forward_delay", "must be 0..20");
   c.fti_ratio = m.number("fti_ratio", c.fti_ratio);
   c.max_shift = m.non_negative("max_shift", c.max_shift);
   c.front_scale = m.non_negative("front_scale", c.front_scale);
@@ -106,6 +109,7 @@ void read_bjc(StrictMap m, BjcConfig& c) {
   c.b = m.number("b", c.b);
   c.up_threshold = m.number("up_threshold", c.up_threshold);
   if (c.up_threshold < 0 || c.up_threshold >= 1) m.fail("up_threshold", "must be in [0, 1)");
+  c.up_gain = m.non_negative("up_gain", c.up_gain);
   c.contact_lowpass = m.non_negative("contact_lowpass", c.contact_lowpass);
   c.search_threshold = m.number("search_threshold", c.search_threshold);
   if (c.search_threshold < 0 || c.search_threshold >= 1) m.fail("search_threshold", "must be in [0, 1)");

@@ -1,0 +1,16 @@
+# a solid step 9 cm high, 3 m wide and 1.2 m deep; amos ii starts beyond us range facing it
+name: step_09cm
+duration: 90.0
+world:
+  dt: 0.005
+  step: worldstep
+  step_obstacle:
+    height: 0.09
+    distance: 0.75
+    width: 3.0
+    depth: 1.2
+robot:
+  urdf: ../models/amos2/amos2.urdf
+controller:
+  type: climbing
+  gait: wave

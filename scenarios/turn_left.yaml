@@ -1,0 +1,13 @@
+# turning left on the spot: left legs backwards, right legs forwards
+name: turn_left
+duration: 30.0
+world:
+  dt: 0.005
+  step: worldstep
+robot:
+  urdf: ../models/amos2/amos2.urdf
+controller:
+  type: climbing
+  gait: wave
+  steer_left: -1.0
+  steer_right: 1.0
