@@ -1,6 +1,6 @@
 # a solid step 9 cm high, 3 m wide and 1.2 m deep; amos ii starts beyond us range facing it
 name: step_09cm
-duration: 90.0
+duration: 120.0
 world:
   dt: 0.005
   step: worldstep

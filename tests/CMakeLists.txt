@@ -16,6 +16,6 @@ function(amosclimb_test name)
   gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(folder model world sensors control experiment cli)
+foreach(folder model world sensors control experiment cli render)
   amosclimb_test(${folder})
 endforeach()

@@ -1,10 +1,15 @@
 // amosclimb run SCENARIO.yaml: one trial, a summary or json, optionally a csv trace.
+#include <algorithm>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <memory>
 #include <optional>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/experiment.hpp"
 #include "amosclimb/experiment/report.hpp"
+#include "amosclimb/experiment/sweep.hpp"
 #include "amosclimb/experiment/trace.hpp"
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
@@ -15,6 +20,8 @@ namespace {
 
 struct RunOptions {
   std::string scenario;
+  std::string from;   // a sweep directory
+  std::string trial;  // a trial id in it
   std::uint64_t seed = 1;
   bool json = false;
   std::string trace;
@@ -22,10 +29,56 @@ struct RunOptions {
   std::optional<double> height;
 };
 
+// a recorded sweep trial: its scenario, overrides and seed, after checking nothing changed
+struct Replay {
+  std::string scenario;
+  std::vector<std::string> sets;
+  std::uint64_t seed = 0;
+  TrialRecord record;
+};
+
+Replay prepare_replay(const RunOptions& o) {
+  if (o.trial.empty()) throw Error("--from: error: needs --trial ID");
+  const SweepMeta meta = read_sweep_meta(o.from);
+  const auto records = read_records({o.from});
+  const auto it = std::find_if(records.begin(), records.end(), [&](const auto& r) { return r.id == o.trial; });
+  if (it == records.end()) throw Error(located(o.from, 0, "has no trial '" + o.trial + "'"));
+  const Experiment e = load_experiment(meta.experiment);
+  const Scenario probe = load_scenario(e.scenario, e.overrides);
+  std::ifstream s(e.scenario), u(probe.robot.urdf);
+  std::stringstream st, ut;
+  st << s.rdbuf();
+  ut << u.rdbuf();
+  const std::string hash = experiment_hash(e, st.str(), ut.str());
+  if (hash != it->config_hash) {
+    throw Error(located(o.from, 0, "the experiment, scenario or URDF changed since the sweep (hash " + hash +
+                                       ", recorded " + it->config_hash + ")"));
+  }
+  return Replay{e.scenario, it->overrides, it->seed, *it};
+}
+
+void print_replay(const TrialRecord& rec, const TrialResult& r) {
+  const bool same_outcome = rec.outcome == r.outcome;
+  const bool same_pose = rec.final_pose == r.final_pose;
+  std::cout << "replay of " << rec.id << ": outcome " << to_string(r.outcome) << " (recorded "
+            << to_string(rec.outcome) << "), final pose " << (same_pose ? "identical" : "DIFFERENT") << "\n";
+  if (!same_outcome || !same_pose) throw Error("replay of " + rec.id + ": error: did not reproduce the record");
+}
+
 int run(const RunOptions& o) {
   std::vector<std::string> sets = o.sets;
+  std::string scenario_path = o.scenario;
+  std::uint64_t seed = o.seed;
+  std::optional<Replay> replay;
+  if (!o.from.empty()) {
+    replay = prepare_replay(o);
+    scenario_path = replay->scenario;
+    sets.insert(sets.begin(), replay->sets.begin(), replay->sets.end());
+    seed = replay->seed;
+  }
+  if (scenario_path.empty()) throw Error("run: error: needs a SCENARIO.yaml or --from DIR --trial ID");
   if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
-  const Scenario scenario = load_scenario(o.scenario, sets);
+  const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
   std::unique_ptr<TraceWriter> trace;
   TrialHooks hooks;
@@ -34,8 +87,9 @@ int run(const RunOptions& o) {
     hooks.want_signals = true;
     hooks.on_control = [&](const World&, const std::vector<double>& row) { trace->write(row); };
   }
-  const TrialResult r = run_trial(model, scenario, o.seed, hooks);
+  const TrialResult r = run_trial(model, scenario, seed, hooks);
   if (trace) trace->close();
+  if (replay) print_replay(replay->record, r);
   if (o.json) {
     std::cout << trial_result_json(r, scenario.name) << "\n";
   } else {
@@ -53,7 +107,9 @@ Action add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "run one scenario");
   auto o = std::make_shared<RunOptions>();
   auto height = std::make_shared<double>(0.0);
-  cmd->add_option("scenario", o->scenario, "the scenario YAML")->required();
+  cmd->add_option("scenario", o->scenario, "the scenario YAML");
+  cmd->add_option("--from", o->from, "replay a trial of this sweep directory");
+  cmd->add_option("--trial", o->trial, "the trial id to replay (e.g. h0.130_t007)");
   cmd->add_option("--seed", o->seed, "trial seed");
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_option("--trace", o->trace, "write a CSV trace, one row per control step");

@@ -9,5 +9,9 @@ using Action = std::function<int()>;
 
 Action add_model_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
+Action add_sweep_command(CLI::App& app);
+Action add_merge_command(CLI::App& app);
+Action add_check_command(CLI::App& app);
+Action add_render_command(CLI::App& app);
 
 }  // namespace amosclimb::cli

@@ -16,6 +16,10 @@ int main(int argc, char** argv) {
   };
   add(amosclimb::cli::add_model_command);
   add(amosclimb::cli::add_run_command);
+  add(amosclimb::cli::add_sweep_command);
+  add(amosclimb::cli::add_merge_command);
+  add(amosclimb::cli::add_check_command);
+  add(amosclimb::cli::add_render_command);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -33,7 +33,7 @@ class ClimbingController : public Controller {
     for (int leg = 0; leg < kLegs; ++leg) {
       const std::string p = leg_name(leg);
       for (const char* k : {"_tc_sig", "_ctr_sig", "_fti_sig", "_swing", "_forward", "_delta",
-                            "_delta_star", "_sigma_e"}) {
+                            "_delta_star", "_ir_pre", "_sigma_e"}) {
         n.push_back(p + k);
       }
     }
@@ -49,7 +49,7 @@ class ClimbingController : public Controller {
       const LegReflexes& r = reflexes_[leg];
       const double row[] = {premotor_.tc[leg], premotor_.ctr[leg], premotor_.fti[leg],
                             nlc_.legs()[leg].swing ? 1.0 : 0.0, r.forward_model(), r.delta(),
-                            r.delta_star(), r.sigma_e()};
+                            r.delta_star(), r.ir_preprocessed(), r.sigma_e()};
       v.insert(v.end(), std::begin(row), std::end(row));
     }
   }

@@ -15,8 +15,11 @@ LegShift LegReflexes::step(const LegReflexInputs& in) {
   delta_ = in.fc - forward_;
   if (in.swing_started) delta_star_ = 0.0;
   if (search_.enabled && delta_ >= search_.error_threshold) delta_star_ += std::abs(delta_);
+  // ir preprocessing: a recurrent low-pass and a noise floor (paper iv.a: filtering noise)
+  ir_lowpassed_ = elevator_.ir_lowpass * ir_lowpassed_ + (1 - elevator_.ir_lowpass) * in.ir;
+  ir_pre_ = std::max(0.0, ir_lowpassed_ - elevator_.ir_floor) / (1 - elevator_.ir_floor);
   // elevator: ir threshold neuron, swing only, held through the swing by its self-connection
-  const double ir_drive = std::max(0.0, elevator_.gain * (in.ir - elevator_.threshold));
+  const double ir_drive = std::max(0.0, elevator_.gain * (ir_pre_ - elevator_.threshold));
   const double e_in = elevator_.enabled && in.swing ? std::min(1.0, ir_drive) : 0.0;
   sigma_e_ = in.swing ? std::min(1.0, std::max(e_in, elevator_.hold * sigma_e_)) : 0.0;
 

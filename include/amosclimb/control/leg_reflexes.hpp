@@ -16,6 +16,8 @@ struct SearchingConfig {
 
 struct ElevatorConfig {
   bool enabled = true;
+  double ir_lowpass = 0.5;  // ir preprocessing: recurrent low-pass weight [-]
+  double ir_floor = 0.05;   // ir preprocessing: noise floor removed after the low-pass [-]
   double threshold = 0.01;  // ir threshold neuron (paper)
   double gain = 40.0;       // threshold neuron slope onto sigma_e
   double ctr_shift = 1.5;   // CTr signal shift at full sigma_e (up)
@@ -46,6 +48,7 @@ class LegReflexes {
   double delta() const { return delta_; }
   double delta_star() const { return delta_star_; }
   double sigma_e() const { return sigma_e_; }
+  double ir_preprocessed() const { return ir_pre_; }
 
  private:
   SearchingConfig search_;
@@ -56,6 +59,8 @@ class LegReflexes {
   double delta_ = 0.0;
   double delta_star_ = 0.0;
   double sigma_e_ = 0.0;
+  double ir_lowpassed_ = 0.0;
+  double ir_pre_ = 0.0;
 };
 
 }  // namespace amosclimb

@@ -51,6 +51,9 @@ struct Scenario {
 
 // loads and checks a scenario; overrides are "dotted.key=value" applied before checking
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// the same from text already read (path names the file in errors and resolves the urdf)
+Scenario parse_scenario(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides = {});
 
 // the boxes a scenario puts into the world (obstacles plus the step)
 std::vector<BoxObstacle> scenario_boxes(const Scenario& s);

@@ -1,6 +1,7 @@
 // scenario files: strict yaml into the plain Scenario struct.
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/scenario.hpp"
@@ -94,6 +95,10 @@ void read_searching(StrictMap m, SearchingConfig& c) {
 
 void read_elevator(StrictMap m, ElevatorConfig& c) {
   c.enabled = m.boolean("enabled", c.enabled);
+  c.ir_lowpass = m.non_negative("ir_lowpass", c.ir_lowpass);
+  if (c.ir_lowpass >= 1) m.fail("ir_lowpass", "must be below 1");
+  c.ir_floor = m.non_negative("ir_floor", c.ir_floor);
+  if (c.ir_floor >= 1) m.fail("ir_floor", "must be below 1");
   c.threshold = m.non_negative("threshold", c.threshold);
   c.gain = m.non_negative("gain", c.gain);
   c.ctr_shift = m.number("ctr_shift", c.ctr_shift);
@@ -185,8 +190,16 @@ void read_outcome(StrictMap m, OutcomeConfig& o) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  if (!std::filesystem::exists(path)) throw Error(located(path, 0, "cannot open the scenario file"));
-  YAML::Node root = load_yaml_file(path);
+  std::ifstream in(path);
+  if (!in) throw Error(located(path, 0, "cannot open the scenario file"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), path, overrides);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& path,
+                        const std::vector<std::string>& overrides) {
+  YAML::Node root = parse_yaml_text(text, path);
   apply_overrides(root, overrides);
   Scenario s;
   s.source = path;

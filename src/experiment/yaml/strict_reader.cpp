@@ -150,6 +150,15 @@ YAML::Node load_yaml_file(const std::string& path) {
   }
 }
 
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                ": error: " + e.msg);
+  }
+}
+
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const auto eq = o.find('=');

@@ -47,6 +47,7 @@ class StrictMap {
 
 // parses a file, turning yaml-cpp's errors into amosclimb::Error with file:line
 YAML::Node load_yaml_file(const std::string& path);
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
 // applies "a.b.c=value" overrides to a document (value parsed as yaml)
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides);
 

@@ -1,0 +1,100 @@
+#pragma once
+// the batch runner: trials in forked worker processes (one world per process, so ode's
+// process-wide state never mixes trials), one atomically written record per trial.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "amosclimb/experiment/experiment.hpp"
+#include "amosclimb/experiment/outcome.hpp"
+
+namespace amosclimb {
+
+struct Shard {
+  int index = 0;  // 0-based
+  int count = 1;
+};
+
+struct SweepOptions {
+  std::string out_dir;
+  int jobs = 0;         // 0: all cores
+  bool resume = false;
+  Shard shard;
+  bool progress = true;
+};
+
+// one finished trial as stored in DIR/trials/ID.json
+struct TrialRecord {
+  std::string id;
+  int index = 0;
+  double height_m = 0.0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  Outcome outcome = Outcome::kTimeout;
+  std::string message;
+  double time_to_climb_s = -1.0;
+  double max_pitch_deg = 0.0;
+  double max_backbone_deg = 0.0;
+  double com_elevation_m = 0.0;
+  double max_torque_ratio = 0.0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  std::vector<double> final_pose;
+  std::vector<std::string> overrides;
+  std::string config_hash;
+  std::string version;
+};
+
+struct HeightSummary {
+  double height_m = 0.0;
+  int trials = 0;
+  int successes = 0;
+  double rate = 0.0;
+  double wilson_lo = 0.0, wilson_hi = 1.0;
+  std::map<std::string, int> outcomes;
+  double paper_rate = 1.0;
+};
+
+struct SweepSummary {
+  std::string experiment;
+  std::string config_hash;
+  std::vector<HeightSummary> heights;
+};
+
+// the hash of everything that decides a trial: experiment, scenario and urdf texts
+std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
+                            const std::string& urdf_text);
+
+// runs the experiment's share of trials; returns the number of trials that ran now
+int run_sweep(const Experiment& e, const SweepOptions& o);
+
+// the shard from --shard or the scheduler's array variables (slurm, kubernetes, aws batch)
+Shard shard_from_environment(int explicit_count);
+Shard parse_shard(const std::string& text);
+
+std::vector<TrialRecord> read_records(const std::vector<std::string>& dirs);
+SweepSummary summarize(const std::vector<TrialRecord>& records, const std::string& experiment,
+                       const std::string& hash);
+// writes DIR/summary.json and DIR/summary.csv atomically
+void write_summary(const SweepSummary& s, const std::string& dir);
+std::string summary_table(const SweepSummary& s);
+SweepSummary read_summary(const std::string& path);
+
+// json for records (json/records.cpp)
+std::string record_to_json(const TrialRecord& r);
+TrialRecord record_from_json(const std::string& text, const std::string& source);
+std::string summary_to_json(const SweepSummary& s);
+
+// DIR/sweep.json: what a sweep directory was made from
+struct SweepMeta {
+  std::string experiment;
+  std::string scenario;
+  std::string config_hash;
+};
+SweepMeta read_sweep_meta(const std::string& dir);
+
+// writes text to path through path.tmp and a rename
+void write_atomically(const std::string& path, const std::string& text);
+
+}  // namespace amosclimb

@@ -1,0 +1,84 @@
+#pragma once
+// off-screen rendering of a world's collision shapes into an rgb image; no gl types here.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/world/world.hpp"
+
+namespace amosclimb {
+
+// where the camera sits relative to the focus (the trunk position)
+struct CameraConfig {
+  enum Kind { kSide, kChase, kFront };
+  Kind kind = kSide;
+  int width = 1280;           // [px]
+  int height = 720;           // [px]
+  double fov_deg = 45.0;      // vertical field of view [deg]
+  double distance_m = 1.4;    // chase and front: eye to focus [m]
+  double elevation_deg = 25.0;  // chase and front: eye above the focus, seen from it [deg]
+  double side_distance_m = 1.6;  // side: eye to target [m]
+  double side_cut_m = 0.4;    // side: obstacles cut open this far on the camera's side of the
+                              // focus, so a wide step shows its profile; <= 0 keeps them whole [m]
+  double side_elevation_deg = 5.0;  // side: a little from above [deg]
+  double lead_m = 0.25;       // side: look this far ahead of the focus along +x [m]
+  double near_m = 0.05;       // clip planes [m]
+  double far_m = 60.0;
+};
+
+// a linear colour, each channel in [0, 1]
+struct Rgb {
+  float r = 0, g = 0, b = 0;
+};
+
+// the scene's colours; lighting only scales them, so their hues stay apart
+struct Palette {
+  Rgb sky{0.60f, 0.75f, 0.92f};
+  Rgb ground_light{0.62f, 0.66f, 0.56f};
+  Rgb ground_dark{0.46f, 0.49f, 0.41f};
+  Rgb obstacle{0.80f, 0.45f, 0.20f};
+  Rgb trunk_rear{0.15f, 0.25f, 0.70f};
+  Rgb trunk_front{0.20f, 0.45f, 0.75f};
+  Rgb coxa{0.80f, 0.15f, 0.15f};
+  Rgb femur{0.90f, 0.75f, 0.10f};
+  Rgb tibia{0.20f, 0.65f, 0.30f};
+  Rgb foot{0.60f, 0.20f, 0.60f};
+  Rgb other{0.50f, 0.50f, 0.50f};  // a robot link none of the above names match
+  Rgb text{1.0f, 1.0f, 1.0f};
+  Rgb text_shadow{0.0f, 0.0f, 0.0f};
+};
+
+// 8-bit rgb, rows top to bottom
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgb;  // width * height * 3
+};
+
+// one off-screen gl context with its own framebuffer; not thread-safe, one per thread
+class Renderer {
+ public:
+  // throws amosclimb::Error for a bad camera or when no context can be made
+  Renderer(const RobotModel& model, const CameraConfig& camera, const Palette& palette = {});
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  // draws the shapes seen from the camera around focus; overlay_text (may be empty) goes
+  // in the top-left corner
+  Image render(const std::vector<GeomView>& geoms, const Vec3& focus, const std::string& overlay_text);
+
+  const CameraConfig& camera() const;
+  const Palette& palette() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// draws text in the top-left corner with the built-in bitmap font (digits, letters, ".:=-/()% ")
+void draw_overlay(Image& image, const std::string& text, const Palette& palette = {});
+
+}  // namespace amosclimb

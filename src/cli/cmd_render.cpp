@@ -1,0 +1,203 @@
+// amosclimb render SCENARIO.yaml --out DIR: one trial rendered off-screen to numbered png
+// frames, optionally joined into a video by ffmpeg.
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <regex>
+#include <sstream>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/trial.hpp"
+#include "amosclimb/model/urdf_loader.hpp"
+#include "amosclimb/render/png_writer.hpp"
+#include "amosclimb/render/renderer.hpp"
+#include "amosclimb/world/world.hpp"
+#include "commands.hpp"
+
+namespace amosclimb::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderOptions {
+  std::string scenario;
+  std::string out;
+  double fps = 30.0;  // [1/s]
+  std::string size = "1280x720";
+  std::string camera = "side";
+  std::uint64_t seed = 1;
+  std::optional<double> height;    // [m]
+  std::optional<double> duration;  // [s]
+  std::vector<std::string> sets;
+  std::string video;
+  bool overlay = true;
+};
+
+[[noreturn]] void fail(const std::string& option, const std::string& message) {
+  throw Error(option + ": error: " + message);
+}
+
+// "WxH" in pixels
+void parse_size(const std::string& text, CameraConfig& camera) {
+  std::smatch m;
+  if (!std::regex_match(text, m, std::regex("([0-9]{1,5})x([0-9]{1,5})"))) {
+    fail("--size", "expected WIDTHxHEIGHT in pixels, got '" + text + "'");
+  }
+  camera.width = std::stoi(m[1]);
+  camera.height = std::stoi(m[2]);
+  if (camera.width < 16 || camera.height < 16 || camera.width > 8192 || camera.height > 8192) {
+    fail("--size", "each side must be 16..8192 px, got '" + text + "'");
+  }
+}
+
+CameraConfig::Kind parse_camera(const std::string& name) {
+  if (name == "side") return CameraConfig::kSide;
+  if (name == "chase") return CameraConfig::kChase;
+  if (name == "front") return CameraConfig::kFront;
+  fail("--camera", "expected side, chase or front, got '" + name + "'");
+}
+
+std::string frame_path(const std::string& dir, long index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
+  return (fs::path(dir) / name).string();
+}
+
+// frames of an earlier run would otherwise join the video
+void remove_old_frames(const std::string& dir) {
+  const std::regex pattern("frame_[0-9]{6}\\.png(\\.tmp)?");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (std::regex_match(entry.path().filename().string(), pattern)) fs::remove(entry.path());
+  }
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+
+void make_video(const RenderOptions& o) {
+  std::ostringstream cmd;
+  cmd << "ffmpeg -y -loglevel error -framerate " << o.fps << " -i "
+      << shell_quote((fs::path(o.out) / "frame_%06d.png").string()) << " -pix_fmt yuv420p "
+      << shell_quote(o.video);
+  const int status = std::system(cmd.str().c_str());
+  if (status != 0) throw Error("--video: error: ffmpeg failed making " + o.video + " (status " +
+                               std::to_string(status) + ")");
+}
+
+std::string time_text(const std::string& name, double t) {
+  char text[64];
+  std::snprintf(text, sizeof text, "  t=%.2f s", t);
+  return name + text;
+}
+
+// renders each frame as the trial reaches it; the last one is kept to add the outcome later
+class FrameWriter {
+ public:
+  FrameWriter(const RobotModel& model, const CameraConfig& camera, const RenderOptions& o,
+              const std::string& name)
+      : renderer_(model, camera), options_(o), name_(name), trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
+
+  void write(const World& world) {
+    last_ = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
+    last_time_ = world.time();
+    Image shown = last_;
+    if (options_.overlay) draw_overlay(shown, time_text(name_, last_time_), renderer_.palette());
+    write_png(shown, frame_path(options_.out, count_++));
+  }
+
+  // the last frame again, its overlay now naming the outcome
+  void finish(const TrialResult& r) {
+    if (count_ == 0 || !options_.overlay) return;
+    draw_overlay(last_, time_text(name_, last_time_) + "  " + to_string(r.outcome), renderer_.palette());
+    write_png(last_, frame_path(options_.out, count_ - 1));
+  }
+
+  long count() const { return count_; }
+
+ private:
+  Renderer renderer_;
+  const RenderOptions& options_;
+  std::string name_;
+  int trunk_;
+  Image last_;
+  double last_time_ = 0.0;
+  long count_ = 0;
+};
+
+int run(const RenderOptions& o) {
+  CameraConfig camera;
+  parse_size(o.size, camera);
+  camera.kind = parse_camera(o.camera);
+  if (!o.video.empty() && !have_ffmpeg()) throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
+
+  std::vector<std::string> sets = o.sets;
+  if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
+  if (o.duration) sets.push_back("duration=" + std::to_string(*o.duration));
+  const Scenario scenario = load_scenario(o.scenario, sets);
+  const RobotModel model = load_urdf(scenario.robot.urdf);
+
+  std::error_code ec;
+  fs::create_directories(o.out, ec);
+  if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
+  remove_old_frames(o.out);
+
+  FrameWriter frames(model, camera, o, scenario.name);
+  TrialHooks hooks;
+  hooks.frame_interval_s = 1.0 / o.fps;
+  hooks.on_frame = [&](const World& world) { frames.write(world); };
+  const TrialResult r = run_trial(model, scenario, o.seed, hooks);
+  frames.finish(r);
+
+  std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed " << r.seed
+            << "), " << frames.count() << " frames in " << o.out << ", wall time " << r.wall_time_s << " s\n";
+  if (!r.message.empty()) std::cout << "  " << r.message << "\n";
+  if (!o.video.empty()) {
+    make_video(o);
+    std::cout << "  video " << o.video << "\n";
+  }
+  return 0;
+}
+
+}  // namespace
+
+Action add_render_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "run one scenario and render it to png frames (off-screen)");
+  auto o = std::make_shared<RenderOptions>();
+  auto height = std::make_shared<double>(0.0);
+  auto duration = std::make_shared<double>(0.0);
+  auto no_overlay = std::make_shared<bool>(false);
+  cmd->add_option("scenario", o->scenario, "the scenario YAML")->required();
+  cmd->add_option("--out", o->out, "directory for frame_000000.png, ...")->required();
+  cmd->add_option("--fps", o->fps, "frames per simulated second");
+  cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]");
+  cmd->add_option("--camera", o->camera, "side, chase or front");
+  cmd->add_option("--seed", o->seed, "trial seed");
+  auto* h = cmd->add_option("--height", *height, "step height [m]");
+  auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
+  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")->allow_extra_args(false);
+  cmd->add_option("--video", o->video, "also join the frames into this mp4 with ffmpeg");
+  cmd->add_flag("--no-overlay", *no_overlay, "leave out the time and outcome text");
+  return [o, height, duration, h, d, no_overlay] {
+    if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
+    if (h->count()) {
+      if (!(*height > 0)) fail("--height", "must be a positive number of metres");
+      o->height = *height;
+    }
+    if (d->count()) {
+      if (!(*duration > 0)) fail("--duration", "must be a positive number of seconds");
+      o->duration = *duration;
+    }
+    o->overlay = !*no_overlay;
+    return run(*o);
+  };
+}
+
+}  // namespace amosclimb::cli

@@ -1,0 +1,111 @@
+// amosclimb sweep / merge / check: the batch runner, shard merging and the regression check.
+#include <filesystem>
+#include <iostream>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/stats.hpp"
+#include "amosclimb/experiment/sweep.hpp"
+#include "commands.hpp"
+
+namespace amosclimb::cli {
+namespace {
+
+struct SweepArgs {
+  std::string experiment;
+  std::string out;
+  int jobs = 0;
+  bool resume = false;
+  std::string shard;
+  int shard_count = 0;
+  bool quiet = false;
+};
+
+void finish_summary(const std::vector<std::string>& dirs, const std::string& out, const std::string& name) {
+  const auto records = read_records(dirs);
+  if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
+  const std::string hash = records.front().config_hash;
+  for (const auto& r : records) {
+    if (r.config_hash != hash) {
+      throw Error(located(r.id, 0, "was made with another configuration (hash " + r.config_hash + " vs " + hash + ")"));
+    }
+  }
+  const SweepSummary s = summarize(records, name, hash);
+  write_summary(s, out);
+  std::cout << summary_table(s);
+  std::cout << "summary: " << out << "/summary.json\n";
+}
+
+int sweep(const SweepArgs& a) {
+  const Experiment e = load_experiment(a.experiment);
+  SweepOptions o;
+  o.out_dir = a.out.empty() ? "out/" + e.name : a.out;
+  o.jobs = a.jobs;
+  o.resume = a.resume;
+  o.progress = !a.quiet;
+  o.shard = a.shard.empty() ? shard_from_environment(a.shard_count) : parse_shard(a.shard);
+  if (a.jobs < 0) throw Error("--jobs: error: must not be negative");
+  const int ran = run_sweep(e, o);
+  std::cerr << "ran " << ran << " trials (shard " << o.shard.index << "/" << o.shard.count << ")\n";
+  finish_summary({o.out_dir}, o.out_dir, e.name);
+  return 0;
+}
+
+int check(const std::string& summary_path, const std::string& baseline_path) {
+  const SweepSummary s = read_summary(summary_path);
+  const Baseline b = load_baseline(baseline_path);
+  bool ok = true;
+  for (const auto& base : b.rates) {
+    const HeightSummary* h = nullptr;
+    for (const auto& x : s.heights) {
+      if (std::abs(x.height_m - base.height_m) < 1e-6) h = &x;
+    }
+    if (!h) throw Error(located(summary_path, 0, "has no height " + std::to_string(base.height_m)));
+    const double p = binomial_cdf(h->successes, h->trials, base.rate);
+    const bool below = p < b.level;
+    ok = ok && !below;
+    std::printf("%4.0f cm: %d/%d climbed, baseline %.0f %%: P(X <= %d | n = %d, p = %.2f) = %.4f %s %.2f: %s\n",
+                h->height_m * 100, h->successes, h->trials, 100 * base.rate, h->successes, h->trials,
+                base.rate, p, below ? "<" : ">=", b.level, below ? "FAIL, significantly below baseline" : "ok");
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace
+
+Action add_sweep_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "run an experiment: heights x trials, in parallel");
+  auto a = std::make_shared<SweepArgs>();
+  cmd->add_option("experiment", a->experiment, "the experiment YAML")->required();
+  cmd->add_option("--out", a->out, "output directory (default out/NAME)");
+  cmd->add_option("--jobs", a->jobs, "parallel trials (default: all cores)");
+  cmd->add_flag("--resume", a->resume, "skip trials already recorded in --out");
+  cmd->add_option("--shard", a->shard, "run only share I of N (0-based I/N)");
+  cmd->add_option("--shard-count", a->shard_count, "N for index-only schedulers (JOB_COMPLETION_INDEX)");
+  cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  return [a] { return sweep(*a); };
+}
+
+Action add_merge_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("merge", "merge sweep shards into one summary");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("dirs", *dirs, "shard directories")->required();
+  cmd->add_option("--out", *out, "output directory")->required();
+  return [dirs, out] {
+    std::filesystem::create_directories(*out);
+    const SweepMeta meta = read_sweep_meta(dirs->front());
+    finish_summary(*dirs, *out, std::filesystem::path(meta.experiment).stem().string());
+    return 0;
+  };
+}
+
+Action add_check_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand("check", "fail when a success rate is significantly below its baseline");
+  auto summary = std::make_shared<std::string>();
+  auto baseline = std::make_shared<std::string>();
+  cmd->add_option("summary", *summary, "summary.json of a sweep")->required();
+  cmd->add_option("baseline", *baseline, "baseline YAML")->required();
+  return [summary, baseline] { return check(*summary, *baseline); };
+}
+
+}  // namespace amosclimb::cli

@@ -1,0 +1,80 @@
+// the render subcommand end to end: frames on disk, no display needed.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+
+#include "amosclimb/render/png_writer.hpp"
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::set<std::string> files_in(const std::string& dir) {
+  std::set<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.insert(e.path().filename().string());
+  return names;
+}
+
+std::string stand() { return test::source_path("scenarios/stand.yaml"); }
+
+TEST(CmdRender, WritesOneValidPngPerFrameWithoutADisplay) {
+  ::unsetenv("DISPLAY");
+  const std::string dir = test::temp_dir("cmd_render_frames");
+  const auto r = test::run_cli("render " + stand() + " --out " + dir + " --fps 10 --duration 1 --size 320x240");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("10 frames"), std::string::npos) << r.out;
+  std::set<std::string> want;
+  for (int k = 0; k < 10; ++k) want.insert("frame_00000" + std::to_string(k) + ".png");
+  EXPECT_EQ(files_in(dir), want);
+  for (const auto& name : want) {
+    const Image img = read_png(dir + "/" + name);
+    EXPECT_EQ(img.width, 320) << name;
+    EXPECT_EQ(img.height, 240) << name;
+  }
+}
+
+TEST(CmdRender, OldFramesAreReplaced) {
+  const std::string dir = test::temp_dir("cmd_render_old");
+  test::write_file(dir + "/frame_000099.png", "stale");
+  test::write_file(dir + "/notes.txt", "kept");
+  const auto r = test::run_cli("render " + stand() + " --out " + dir +
+                               " --fps 4 --duration 0.5 --size 64x48 --camera chase --no-overlay");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(files_in(dir), (std::set<std::string>{"frame_000000.png", "frame_000001.png", "notes.txt"}));
+}
+
+TEST(CmdRender, BadCameraIsASetupError) {
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_cam") + " --camera top");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--camera: error: expected side, chase or front, got 'top'\n");
+}
+
+TEST(CmdRender, BadSizeIsASetupError) {
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_size") + " --size 640by480");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--size: error: expected WIDTHxHEIGHT in pixels, got '640by480'\n");
+}
+
+TEST(CmdRender, BadFpsIsASetupError) {
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_fps") + " --fps 0");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--fps: error: must be in (0, 1000] frames per second\n");
+}
+
+TEST(CmdRender, VideoWithoutFfmpegSaysHowToGetIt) {
+  const char* old_path = std::getenv("PATH");
+  const std::string saved = old_path ? old_path : "";
+  ::setenv("PATH", "/nonexistent", 1);
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_video") +
+                               " --duration 0.2 --video out.mp4");
+  ::setenv("PATH", saved.c_str(), 1);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--video: error: ffmpeg is not installed (apt-get install ffmpeg)\n");
+}
+
+}  // namespace
+}  // namespace amosclimb

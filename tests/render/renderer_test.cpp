@@ -1,0 +1,199 @@
+#include "amosclimb/render/renderer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/model/urdf_loader.hpp"
+#include "amosclimb/world/world.hpp"
+#include "render/camera.hpp"
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+enum class Part { kSky, kGround, kObstacle, kRobot, kDark };
+
+// nearest palette hue; lighting scales a colour, so hue (rgb / sum) identifies it
+Part classify(const Image& img, int x, int y, const Palette& p) {
+  const std::uint8_t* px = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
+  const double sum = px[0] + px[1] + px[2];
+  if (sum < 30) return Part::kDark;
+  const auto dist = [&](const Rgb& c) {
+    const double cs = c.r + c.g + c.b;
+    return std::hypot(px[0] / sum - c.r / cs, px[1] / sum - c.g / cs, px[2] / sum - c.b / cs);
+  };
+  const std::pair<const Rgb*, Part> entries[] = {
+      {&p.sky, Part::kSky},          {&p.ground_light, Part::kGround}, {&p.ground_dark, Part::kGround},
+      {&p.obstacle, Part::kObstacle}, {&p.trunk_rear, Part::kRobot},   {&p.trunk_front, Part::kRobot},
+      {&p.coxa, Part::kRobot},        {&p.femur, Part::kRobot},        {&p.tibia, Part::kRobot},
+      {&p.foot, Part::kRobot}};
+  Part best = Part::kDark;
+  double best_d = 1e9;
+  for (const auto& [colour, part] : entries) {
+    if (dist(*colour) < best_d) {
+      best_d = dist(*colour);
+      best = part;
+    }
+  }
+  return best;
+}
+
+// how many pixels of a (2r+1)^2 window around (cx, cy) show the part
+int count_part(const Image& img, double cx, double cy, int r, Part part, const Palette& p) {
+  int n = 0;
+  for (int y = static_cast<int>(cy) - r; y <= static_cast<int>(cy) + r; ++y) {
+    for (int x = static_cast<int>(cx) - r; x <= static_cast<int>(cx) + r; ++x) {
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height && classify(img, x, y, p) == part) ++n;
+    }
+  }
+  return n;
+}
+
+// amos ii with straight legs, hovering 0.2 m up, a box 0.35 m ahead
+class RenderScene : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { model_ = new RobotModel(load_urdf(test::amos2_urdf())); }
+  static void TearDownTestSuite() { delete model_; }
+
+  void SetUp() override {
+    box_.size = Vec3(0.3, 0.6, 0.15);
+    box_.center = Vec3(0.5, 0.0, 0.075);
+    const std::vector<double> angles(model_->joints.size(), 0.0);
+    world_ = std::make_unique<World>(*model_, WorldConfig{}, ServoConfig{}, std::vector<BoxObstacle>{box_},
+                                     Pose{Vec3(0, 0, 0.2), Quat::Identity()}, angles);
+    focus_ = world_->link_pose(model_->link_index("trunk_rear")).position;
+  }
+
+  CameraConfig camera(CameraConfig::Kind kind) const {
+    CameraConfig c;
+    c.kind = kind;
+    c.width = 320;
+    c.height = 240;
+    return c;
+  }
+
+  static RobotModel* model_;
+  BoxObstacle box_;
+  std::unique_ptr<World> world_;
+  Vec3 focus_;
+};
+
+RobotModel* RenderScene::model_ = nullptr;
+
+TEST_F(RenderScene, ImageHasTheCameraSize) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  const Image img = r.render(world_->geoms(), focus_, "");
+  EXPECT_EQ(img.width, 320);
+  EXPECT_EQ(img.height, 240);
+  EXPECT_EQ(img.rgb.size(), 320u * 240u * 3u);
+}
+
+TEST_F(RenderScene, SideViewShowsRobotObstacleSkyAndGround) {
+  const CameraConfig c = camera(CameraConfig::kSide);
+  Renderer r(*model_, c);
+  const Image img = r.render(world_->geoms(), focus_, "");
+  const Palette& p = r.palette();
+  const render::CameraView view = render::camera_view(c, focus_);
+  double x = 0, y = 0;
+  ASSERT_TRUE(render::project_to_pixel(c, view, focus_ + Vec3(-0.06, 0, 0), x, y));
+  EXPECT_GT(count_part(img, x, y, 2, Part::kRobot, p), 20) << "at " << x << "," << y;
+  ASSERT_TRUE(render::project_to_pixel(c, view, box_.center + Vec3(0, -0.3, 0), x, y));
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kObstacle, p), 25) << "at " << x << "," << y;
+  EXPECT_EQ(count_part(img, 160, 3, 2, Part::kSky, p), 25);
+  EXPECT_EQ(count_part(img, 160, 236, 2, Part::kGround, p), 25);
+}
+
+TEST_F(RenderScene, SkyIsTheClearColour) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  const Image img = r.render(world_->geoms(), focus_, "");
+  const std::uint8_t* px = &img.rgb[(2 * 320 + 300) * 3];
+  EXPECT_NEAR(px[0], 0.60 * 255, 1.0);
+  EXPECT_NEAR(px[1], 0.75 * 255, 1.0);
+  EXPECT_NEAR(px[2], 0.92 * 255, 1.0);
+}
+
+TEST_F(RenderScene, ChaseAndFrontViewsCentreOnTheTrunk) {
+  for (auto kind : {CameraConfig::kChase, CameraConfig::kFront}) {
+    const CameraConfig c = camera(kind);
+    Renderer r(*model_, c);
+    const Image img = r.render(world_->geoms(), focus_, "");
+    EXPECT_GT(count_part(img, 160, 120, 2, Part::kRobot, r.palette()), 20) << "camera " << kind;
+  }
+}
+
+TEST_F(RenderScene, ChaseViewSeesTheBoxBeyondTheRobot) {
+  const CameraConfig c = camera(CameraConfig::kChase);
+  Renderer r(*model_, c);
+  const Image img = r.render(world_->geoms(), focus_, "");
+  double x = 0, y = 0;
+  ASSERT_TRUE(render::project_to_pixel(c, render::camera_view(c, focus_),
+                                       box_.center + Vec3(0.1, 0.2, 0.075), x, y));
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kObstacle, r.palette()), 25) << "at " << x << "," << y;
+}
+
+TEST_F(RenderScene, SameSceneGivesIdenticalBytes) {
+  Renderer a(*model_, camera(CameraConfig::kSide));
+  const Image first = a.render(world_->geoms(), focus_, "T=1.00 S");
+  const Image again = a.render(world_->geoms(), focus_, "T=1.00 S");
+  Renderer b(*model_, camera(CameraConfig::kSide));
+  const Image fresh = b.render(world_->geoms(), focus_, "T=1.00 S");
+  EXPECT_TRUE(first.rgb == again.rgb);
+  EXPECT_TRUE(first.rgb == fresh.rgb);
+}
+
+TEST_F(RenderScene, TwoRenderersTakeTurnsWithoutMixing) {
+  Renderer side(*model_, camera(CameraConfig::kSide));
+  Renderer chase(*model_, camera(CameraConfig::kChase));
+  const Image s1 = side.render(world_->geoms(), focus_, "");
+  const Image c1 = chase.render(world_->geoms(), focus_, "");
+  const Image s2 = side.render(world_->geoms(), focus_, "");
+  EXPECT_TRUE(s1.rgb == s2.rgb);
+  EXPECT_FALSE(s1.rgb == c1.rgb);
+}
+
+TEST_F(RenderScene, OverlayOnlyTouchesTheTopLeft) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  const Image plain = r.render(world_->geoms(), focus_, "");
+  const Image text = r.render(world_->geoms(), focus_, "T=2.50 S CLIMBED");
+  int changed = 0, outside = 0;
+  for (int y = 0; y < plain.height; ++y) {
+    for (int x = 0; x < plain.width; ++x) {
+      const size_t i = (static_cast<size_t>(y) * plain.width + x) * 3;
+      if (plain.rgb[i] == text.rgb[i] && plain.rgb[i + 1] == text.rgb[i + 1] && plain.rgb[i + 2] == text.rgb[i + 2]) continue;
+      ++changed;
+      if (y > 20 || x > 120) ++outside;
+    }
+  }
+  EXPECT_GT(changed, 50);
+  EXPECT_EQ(outside, 0);
+}
+
+TEST_F(RenderScene, EmptySceneIsSkyAndGround) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  const Image img = r.render({}, focus_, "");
+  std::map<Part, int> counts;
+  for (int y = 0; y < img.height; y += 4) {
+    for (int x = 0; x < img.width; x += 4) ++counts[classify(img, x, y, r.palette())];
+  }
+  EXPECT_EQ(counts[Part::kRobot], 0);
+  EXPECT_EQ(counts[Part::kObstacle], 0);
+  EXPECT_GT(counts[Part::kSky], 0);
+  EXPECT_GT(counts[Part::kGround], 0);
+}
+
+TEST_F(RenderScene, RejectsATinyImage) {
+  CameraConfig c = camera(CameraConfig::kSide);
+  c.width = 5;
+  try {
+    Renderer r(*model_, c);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "render: error: image size 5x240 outside 16..8192 px");
+  }
+}
+
+}  // namespace
+}  // namespace amosclimb
