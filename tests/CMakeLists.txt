@@ -19,3 +19,8 @@ endfunction()
 foreach(folder model world sensors control experiment cli render)
   amosclimb_test(${folder})
 endforeach()
+
+# the slurm job array end to end on a throwaway one-node cluster; skipped without slurm/munge
+add_test(NAME slurm_sweep
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:amosclimb>)
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS slurm)

@@ -175,11 +175,12 @@ Action add_render_command(CLI::App& app) {
   auto duration = std::make_shared<double>(0.0);
   auto no_overlay = std::make_shared<bool>(false);
   cmd->add_option("scenario", o->scenario, "the scenario YAML")->required();
-  cmd->add_option("--out", o->out, "directory for frame_000000.png, ...")->required();
-  cmd->add_option("--fps", o->fps, "frames per simulated second");
-  cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]");
-  cmd->add_option("--camera", o->camera, "side, chase or front");
-  cmd->add_option("--seed", o->seed, "trial seed");
+  cmd->add_option("--out", o->out, "directory for frame_000000.png, ...; old frames there are replaced")
+      ->required();
+  cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
+  cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
+  cmd->add_option("--camera", o->camera, "side, chase or front")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "trial seed")->capture_default_str();
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
   cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")->allow_extra_args(false);

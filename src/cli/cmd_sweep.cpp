@@ -35,6 +35,13 @@ void finish_summary(const std::vector<std::string>& dirs, const std::string& out
   std::cout << "summary: " << out << "/summary.json\n";
 }
 
+// the name a shard's own summary carries (the experiment may name itself other than its file)
+std::string experiment_name(const std::string& dir) {
+  const SweepMeta meta = read_sweep_meta(dir);
+  if (std::filesystem::exists(dir + "/summary.json")) return read_summary(dir + "/summary.json").experiment;
+  return std::filesystem::path(meta.experiment).stem().string();
+}
+
 int sweep(const SweepArgs& a) {
   const Experiment e = load_experiment(a.experiment);
   SweepOptions o;
@@ -93,8 +100,7 @@ Action add_merge_command(CLI::App& app) {
   cmd->add_option("--out", *out, "output directory")->required();
   return [dirs, out] {
     std::filesystem::create_directories(*out);
-    const SweepMeta meta = read_sweep_meta(dirs->front());
-    finish_summary(*dirs, *out, std::filesystem::path(meta.experiment).stem().string());
+    finish_summary(*dirs, *out, experiment_name(dirs->front()));
     return 0;
   };
 }

@@ -6,12 +6,13 @@
 namespace amosclimb {
 
 LegShift LegReflexes::step(const LegReflexInputs& in) {
-  // forward model: a chain of linear neurons (one step each: the servo and touch-down
-  // latency) into a recurrent tanh neuron that turns the CTr efference copy into the
-  // expected foot contact (+1 expected lift-off in swing, -1 expected contact in stance)
+  // forward model: the CTr efference copy runs through a chain of neurons (one step each);
+  // the expected-contact neuron follows the strongest lift in the chain, so lift-off is
+  // expected at once and touch-down only after the chain's latency (servo and fall)
   efference_.push_back(in.ctr_command);
   while (static_cast<int>(efference_.size()) > search_.forward_delay + 1) efference_.pop_front();
-  forward_ = std::tanh(0.5 * forward_ + 3.0 * efference_.front());
+  const double lift = *std::max_element(efference_.begin(), efference_.end());
+  forward_ = std::tanh(0.5 * forward_ + 3.0 * lift);
   delta_ = in.fc - forward_;
   if (in.swing_started) delta_star_ = 0.0;
   if (search_.enabled && delta_ >= search_.error_threshold) delta_star_ += std::abs(delta_);

@@ -3,21 +3,22 @@
 namespace amosclimb {
 
 Psn::Psn(double swing_threshold) : net_(7, Transfer::kLinear) {
-  // gates: a sharp tanh step at the swing threshold, silenced by the switch (-20)
+  // gates: a sharp tanh step at the swing threshold (slope 40: the cpg peaks only 0.03
+  // above the wave gait's threshold), silenced by the switch (-80)
+  constexpr double k = 40.0, off = 80.0;
   for (int i = 3; i < 7; ++i) net_.set_transfer(i, Transfer::kTanh);
-  net_.set_weight(3, 0, 10.0);
-  net_.set_bias(3, -10.0 * swing_threshold);
-  net_.set_weight(3, 2, -20.0);
-  net_.set_weight(4, 1, 10.0);
-  net_.set_bias(4, -10.0 * swing_threshold - 20.0);
-  net_.set_weight(4, 2, 20.0);
+  net_.set_weight(3, 0, k);
+  net_.set_bias(3, -k * swing_threshold);
+  net_.set_weight(3, 2, -off);
+  net_.set_weight(4, 1, k);
+  net_.set_bias(4, -k * swing_threshold - off);
+  net_.set_weight(4, 2, off);
   // outputs: whichever gate is free; the silenced one sits at -1, offset by the bias
-  net_.set_weight(5, 3, 2.0);
-  net_.set_weight(5, 4, 2.0);
-  net_.set_bias(5, 2.0);
-  net_.set_weight(6, 3, 2.0);
-  net_.set_weight(6, 4, 2.0);
-  net_.set_bias(6, 2.0);
+  for (int out : {5, 6}) {
+    net_.set_weight(out, 3, 3.0);
+    net_.set_weight(out, 4, 3.0);
+    net_.set_bias(out, 3.0);
+  }
   for (int i = 3; i < 7; ++i) net_.set_activity(i, -5.0);
 }
 

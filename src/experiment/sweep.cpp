@@ -134,6 +134,15 @@ Outcome outcome_of(const std::string& path) {
   }
 }
 
+// what a killed sweep leaves: files written through path.tmp.PID but never renamed
+void remove_stale_temporaries(const std::string& dir) {
+  for (const std::string& d : {dir, dir + "/trials"}) {
+    for (const auto& entry : fs::directory_iterator(d)) {
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(entry.path());
+    }
+  }
+}
+
 void prepare_dir(const std::string& dir) {
   std::error_code ec;
   fs::create_directories(dir + "/trials", ec);
@@ -142,6 +151,7 @@ void prepare_dir(const std::string& dir) {
   if (ec || !out) throw Error(located(dir, 0, "cannot write to the output directory"));
   out.close();
   fs::remove(probe);
+  remove_stale_temporaries(dir);
 }
 
 std::vector<TrialSpec> pending_trials(const Experiment& e, const SweepOptions& o) {
@@ -156,7 +166,7 @@ std::vector<TrialSpec> pending_trials(const Experiment& e, const SweepOptions& o
 
 void write_meta(const SweepContext& ctx, const std::string& dir) {
   std::ostringstream m;
-  m << "{\n  \"experiment\": \"" << ctx.experiment.source << "\",\n  \"scenario\": \""
+  m << "{\n  \"experiment\": \"" << fs::absolute(ctx.experiment.source).string() << "\",\n  \"scenario\": \""
     << fs::absolute(ctx.experiment.scenario).string() << "\",\n  \"config_hash\": \"" << ctx.hash
     << "\",\n  \"version\": \"" << AMOSCLIMB_VERSION << "\"\n}\n";
   write_atomically(dir + "/sweep.json", m.str());

@@ -117,7 +117,7 @@ TEST(UrdfLoader, InertiaNotPositiveDefinite) {
 
 TEST(UrdfLoader, JointWithoutEffortLimit) {
   EXPECT_EQ(error_of(minimal("1", "0.01", R"(<limit lower="-1" upper="1" velocity="3"/>)")),
-            "robot.urdf:12: error: joint 'j' has no effort limit");
+            "robot.urdf:11: error: joint 'j' has no effort limit");
 }
 
 TEST(UrdfLoader, MinimalModelLoads) {

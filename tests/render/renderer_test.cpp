@@ -106,6 +106,34 @@ TEST_F(RenderScene, SideViewShowsRobotObstacleSkyAndGround) {
   EXPECT_EQ(count_part(img, 160, 236, 2, Part::kGround, p), 25);
 }
 
+// a 3 m wide step: the side camera stands inside its width, so the step is cut open beside
+// the robot and shows its profile instead of its near face
+TEST_F(RenderScene, SideViewCutsAWideStepOpen) {
+  BoxObstacle step;
+  step.size = Vec3(1.2, 3.0, 0.15);
+  step.center = Vec3(1.1, 0.0, 0.075);
+  const std::vector<double> angles(model_->joints.size(), 0.0);
+  World world(*model_, WorldConfig{}, ServoConfig{}, {step}, Pose{Vec3(0, 0, 0.2), Quat::Identity()}, angles);
+  CameraConfig c = camera(CameraConfig::kSide);
+  c.height = 180;
+  Renderer r(*model_, c);
+  const Image img = r.render(world.geoms(), focus_, "");
+  const render::CameraView view = render::camera_view(c, focus_);
+  const double cut_y = focus_.y() - c.side_cut_m;
+  double x = 0, y = 0;
+  ASSERT_TRUE(render::project_to_pixel(c, view, Vec3(1.0, cut_y, 0.07), x, y));
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kObstacle, r.palette()), 25) << "section at " << x << "," << y;
+  // inside the step but nearer than the cut: the ground shows through
+  ASSERT_TRUE(render::project_to_pixel(c, view, Vec3(0.8, -0.8, 0.04), x, y));
+  ASSERT_TRUE(x > 2 && x < c.width - 3 && y > 2 && y < c.height - 3) << x << "," << y;
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kGround, r.palette()), 25) << "near part at " << x << "," << y;
+  // uncut, the near face hides that ground
+  c.side_cut_m = 0.0;
+  Renderer whole(*model_, c);
+  const Image uncut = whole.render(world.geoms(), focus_, "");
+  EXPECT_EQ(count_part(uncut, x, y, 2, Part::kObstacle, r.palette()), 25);
+}
+
 TEST_F(RenderScene, SkyIsTheClearColour) {
   Renderer r(*model_, camera(CameraConfig::kSide));
   const Image img = r.render(world_->geoms(), focus_, "");

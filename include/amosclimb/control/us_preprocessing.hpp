@@ -5,11 +5,12 @@ namespace amosclimb {
 
 struct UsPreprocessingConfig {
   bool enabled = true;
-  // switches on near us = 0.39 (24 cm) and, with the echo gone, passes the saddle-node
-  // ghost of its lost upper state slowly: about 1.5 s more on (see the unit test)
-  double w_input = 4.8;  // from the stronger of the two us signals
-  double w_self = 7.0;   // recurrent weight (> 4 makes the neuron bistable)
-  double bias = -4.24;
+  // bistable with w_self 7: switches on when us rises past 0.35 (about 26 cm) and off only
+  // when it falls below 0.10 (36 cm), above the sensor noise (0.02), so the detection
+  // outlasts the strong echo; the tangent points of a - 7 sigma(a) give both levels
+  double w_input = 5.79;  // from the stronger of the two us signals
+  double w_self = 7.0;    // recurrent weight (> 4 makes the neuron bistable)
+  double bias = -4.80;
 };
 
 class UsPreprocessing {
