@@ -44,9 +44,6 @@ amosclimb=${AMOSCLIMB:-$repo/build/bin/amosclimb}
 [[ -x $amosclimb ]] || amosclimb=$(command -v amosclimb) || die "no amosclimb binary (build it or set AMOSCLIMB)"
 amosclimb=$(realpath "$amosclimb")
 experiment=$(realpath "$experiment")
-out=${out:-out/$(basename "$experiment" .yaml)}
-mkdir -p "$out/logs" "$out/slurm"
-out=$(realpath "$out")
 
 # heights x trials, from the experiment's top-level keys (flow or block lists); 0 if unreadable
 total_trials() {
@@ -84,6 +81,10 @@ else
 fi
 array_spec=$(IFS=,; echo "${array[*]}")
 ((${#array[@]} == tasks)) && array_spec="0-$((tasks - 1))"
+
+out=${out:-out/$(basename "$experiment" .yaml)}
+mkdir -p "$out/logs" "$out/slurm"
+out=$(realpath "$out")
 
 # the job script: one share per array task, explicit so a partial rerun keeps its shard
 job="$out/slurm/task.sh"

@@ -43,6 +43,17 @@ double TrialObserver::pitch_deg(const World& world) const {
   return std::asin(std::clamp(x.z(), -1.0, 1.0)) * kRad2Deg;
 }
 
+// body-substrate angle: the torso axis from the rear segment's tail to the front segment's nose
+double TrialObserver::body_angle_deg(const World& world) const {
+  const Pose rear = world.link_pose(rear_), front = world.link_pose(front_);
+  const auto& rs = model_.links[rear_].shapes.front();
+  const auto& fs = model_.links[front_].shapes.front();
+  const Vec3 tail = rear.apply(rs.origin.apply(Vec3(-0.5 * rs.size.x(), 0, 0)));
+  const Vec3 nose = front.apply(fs.origin.apply(Vec3(0.5 * fs.size.x(), 0, 0)));
+  const Vec3 d = nose - tail;
+  return std::atan2(d.z(), std::hypot(d.x(), d.y())) * kRad2Deg;
+}
+
 double TrialObserver::roll_deg(const World& world) const {
   const Vec3 y = world.link_pose(rear_).rotation * Vec3::UnitY();
   return std::asin(std::clamp(y.z(), -1.0, 1.0)) * kRad2Deg;
@@ -75,6 +86,7 @@ void TrialObserver::on_step(const World& world) {
     max_z_ = std::max(max_z_, z);
   }
   r_.max_pitch_deg = std::max(r_.max_pitch_deg, pitch_deg(world));
+  r_.max_body_angle_deg = std::max(r_.max_body_angle_deg, body_angle_deg(world));
   r_.max_backbone_deg = std::max(r_.max_backbone_deg, std::abs(world.joint_angle(bj_)) * kRad2Deg);
   max_com_z_ = std::max(max_com_z_, world.robot_com().z());
   check_outcome(world);
@@ -160,7 +172,8 @@ TrialResult TrialObserver::finish(const World& world) {
 }
 
 void TrialObserver::state_names(std::vector<std::string>& n) {
-  for (const char* k : {"trunk_x", "trunk_y", "trunk_z", "pitch_deg", "roll_deg", "bj_deg", "com_z"}) {
+  for (const char* k : {"trunk_x", "trunk_y", "trunk_z", "pitch_deg", "roll_deg", "body_angle_deg",
+                        "bj_deg", "com_z"}) {
     n.emplace_back(k);
   }
   for (int leg = 0; leg < kLegs; ++leg) {
@@ -176,6 +189,7 @@ void TrialObserver::state_values(const World& world, std::vector<double>& v) con
   v.push_back(p.position.z());
   v.push_back(pitch_deg(world));
   v.push_back(roll_deg(world));
+  v.push_back(body_angle_deg(world));
   v.push_back(world.joint_angle(bj_) * kRad2Deg);
   v.push_back(world.robot_com().z());
   for (int tib : tibias_) {

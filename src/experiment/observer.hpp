@@ -26,6 +26,7 @@ class TrialObserver {
   bool on_top(const World& world) const;
   double pitch_deg(const World& world) const;
   double roll_deg(const World& world) const;
+  double body_angle_deg(const World& world) const;
 
   const RobotModel& model_;
   const Scenario& scenario_;

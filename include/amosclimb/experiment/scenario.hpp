@@ -30,7 +30,7 @@ struct RobotStart {
 struct OutcomeConfig {
   double flip_deg = 70.0;         // |roll| or |pitch| of the rear trunk beyond this: fell
   double settle_s = 1.0;          // on top for this long: climbed
-  double stuck_window_s = 20.0;   // no progress within this window: stuck
+  double stuck_window_s = 30.0;   // no progress within this window: stuck
   double stuck_progress_m = 0.02; // progress of the trunk x that counts
 };
 

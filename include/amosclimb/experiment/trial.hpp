@@ -35,7 +35,8 @@ struct TrialResult {
   double heading_change_deg = 0.0;
   double mean_speed_mps = 0.0;
   double time_to_climb_s = -1.0;
-  double max_pitch_deg = 0.0;
+  double max_pitch_deg = 0.0;        // rear trunk segment
+  double max_body_angle_deg = 0.0;   // torso axis, tail to nose (body-substrate angle)
   double max_backbone_deg = 0.0;
   double com_elevation_m = 0.0;      // highest com z minus start com z
   std::vector<double> final_pose;    // x y z qw qx qy qz of the rear trunk

@@ -85,6 +85,7 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["mean_speed_mps"] = r.mean_speed_mps;
   j["time_to_climb_s"] = r.time_to_climb_s;
   j["max_pitch_deg"] = r.max_pitch_deg;
+  j["max_body_angle_deg"] = r.max_body_angle_deg;
   j["max_backbone_deg"] = r.max_backbone_deg;
   j["com_elevation_m"] = r.com_elevation_m;
   j["final_pose"] = r.final_pose;

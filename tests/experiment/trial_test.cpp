@@ -1,0 +1,139 @@
+// physics integration tests of whole trials: standing, walking, climbing (short runs).
+#include "amosclimb/experiment/trial.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "amosclimb/model/urdf_loader.hpp"
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+constexpr double kTorqueTolerance = 1e-9;  // floating point on the effort limit itself
+
+const RobotModel& model() {
+  static const RobotModel m = load_urdf(test::amos2_urdf());
+  return m;
+}
+
+Scenario scenario(const std::string& name, std::vector<std::string> sets = {}) {
+  return load_scenario(test::source_path("scenarios/" + name + ".yaml"), sets);
+}
+
+// a trace as columns, collected through the control hook
+struct Trace {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> rows;
+  int col(const std::string& n) const {
+    for (size_t i = 0; i < names.size(); ++i) {
+      if (names[i] == n) return static_cast<int>(i);
+    }
+    throw std::runtime_error("no column " + n);
+  }
+  double at(size_t row, const std::string& n) const { return rows[row][col(n)]; }
+};
+
+TrialResult run_traced(const Scenario& s, Trace& trace, std::uint64_t seed = 1) {
+  trace.names = trace_columns(s);
+  TrialHooks hooks;
+  hooks.want_signals = true;
+  hooks.on_control = [&](const World&, const std::vector<double>& row) { trace.rows.push_back(row); };
+  return run_trial(model(), s, seed, hooks);
+}
+
+TEST(Stand, HoldsStillOnAllSixFeet) {
+  const TrialResult r = run_trial(model(), scenario("stand"), 1);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted);
+  EXPECT_NEAR(r.sim_time_s, 10.0, 1e-6);
+  EXPECT_LT(r.trunk_height_drift_m, 0.005);
+  EXPECT_LT(r.max_foot_sink_m, 0.003);
+  EXPECT_EQ(r.all_feet_contact_fraction, 1.0);
+  EXPECT_FALSE(r.trunk_touched_ground);
+  EXPECT_LE(r.max_torque_ratio, 1.0 + kTorqueTolerance);
+  EXPECT_GT(r.trunk_height_m, 0.07);
+}
+
+TEST(Walk, WaveGaitWalksStraightForward) {
+  const TrialResult r = run_trial(model(), scenario("walk_flat", {"duration=20"}), 1);
+  EXPECT_EQ(r.outcome, Outcome::kCompleted);
+  EXPECT_GT(r.mean_speed_mps, 0.012);  // about 2 cm/s
+  EXPECT_LT(r.lateral_drift_m, 0.1 * r.distance_m);
+  EXPECT_LT(std::abs(r.heading_change_deg), 10.0);
+  EXPECT_FALSE(r.trunk_touched_ground);
+  EXPECT_LE(r.max_torque_ratio, 1.0 + kTorqueTolerance);
+}
+
+TEST(Walk, BackwardWalksBackward) {
+  const TrialResult r = run_trial(model(), scenario("walk_backward", {"duration=15"}), 1);
+  EXPECT_LT(r.distance_m, -0.1);
+  EXPECT_LT(std::abs(r.heading_change_deg), 15.0);
+}
+
+TEST(Walk, TurnsInTheCommandedDirection) {
+  const TrialResult left = run_trial(model(), scenario("turn_left", {"duration=15"}), 1);
+  const TrialResult right = run_trial(model(), scenario("turn_right", {"duration=15"}), 1);
+  EXPECT_GT(left.heading_change_deg, 30.0);
+  EXPECT_LT(right.heading_change_deg, -30.0);
+  EXPECT_LT(std::abs(left.distance_m), 0.1);
+}
+
+TEST(Walk, TripodIsFasterThanWave) {
+  const TrialResult wave = run_trial(model(), scenario("walk_flat", {"duration=15"}), 1);
+  const TrialResult tripod = run_trial(model(), scenario("walk_tripod", {"duration=15"}), 1);
+  EXPECT_GT(tripod.mean_speed_mps, 2.0 * wave.mean_speed_mps);
+}
+
+// upward crossings of a leg's TC target through its mid value
+std::vector<double> tc_crossings(const Trace& t, const std::string& leg) {
+  const std::string c = "target_" + leg + "_TC";
+  double lo = 1e9, hi = -1e9;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    lo = std::min(lo, t.at(i, c));
+    hi = std::max(hi, t.at(i, c));
+  }
+  const double mid = 0.5 * (lo + hi);
+  std::vector<double> times;
+  for (size_t i = 1; i < t.rows.size(); ++i) {
+    if (t.at(i - 1, c) < mid && t.at(i, c) >= mid) times.push_back(t.at(i, "time"));
+  }
+  return times;
+}
+
+TEST(Walk, DelayLineLagsSuccessiveLegsByPoint8Seconds) {
+  Trace t;
+  run_traced(scenario("walk_flat", {"duration=20"}), t);
+  const char* order[] = {"R3", "R2", "R1", "L3", "L2", "L1"};
+  for (int k = 0; k + 1 < 6; ++k) {
+    const auto a = tc_crossings(t, order[k]), b = tc_crossings(t, order[k + 1]);
+    ASSERT_GE(a.size(), 2u);
+    double lag = -1;
+    for (double tb : b) {
+      if (tb > a[1]) {
+        lag = tb - a[1];
+        break;
+      }
+    }
+    EXPECT_NEAR(lag, 0.8, 0.05) << order[k] << " -> " << order[k + 1];  // one control step
+  }
+}
+
+TEST(Trial, SameSeedGivesTheSameTrajectory) {
+  const auto s = scenario("walk_flat", {"duration=5", "sensors.noise=0.02"});
+  const TrialResult a = run_trial(model(), s, 9), b = run_trial(model(), s, 9);
+  EXPECT_EQ(a.final_pose, b.final_pose);
+  const TrialResult c = run_trial(model(), s, 10);
+  EXPECT_NE(a.final_pose, c.final_pose);
+}
+
+TEST(Trial, NumericalBlowUpEndsTheRun) {
+  const TrialResult r = run_trial(model(), scenario("stand", {"world.gravity=[0, 0, -1.0e200]"}), 1);
+  EXPECT_EQ(r.outcome, Outcome::kNumericalFailure);
+  EXPECT_NE(r.message.find("non-finite"), std::string::npos);
+  EXPECT_LT(r.sim_time_s, 0.1);
+}
+
+}  // namespace
+}  // namespace amosclimb

@@ -1,0 +1,22 @@
+#pragma once
+// scenes shared by world, sensor and experiment tests: the amos ii model and a standing world.
+#include <memory>
+#include <vector>
+
+#include "amosclimb/control/controller.hpp"
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/sensors/sensor_suite.hpp"
+#include "amosclimb/world/world.hpp"
+
+namespace amosclimb::test {
+
+const RobotModel& amos2();
+// stance joint angles in model order
+std::vector<double> stance_angles(const RobotModel& model);
+// amos ii standing on the ground (feet just touching) with optional boxes
+std::unique_ptr<World> standing_world(const std::vector<BoxObstacle>& boxes = {},
+                                      const WorldConfig& config = WorldConfig{});
+// steps the world for a duration, holding its targets
+void settle(World& world, double seconds);
+
+}  // namespace amosclimb::test
