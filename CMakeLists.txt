@@ -51,6 +51,7 @@ amosclimb_warnings(amosclimb_core)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(amosclimb ${CLI_SOURCES})
 target_link_libraries(amosclimb PRIVATE amosclimb_core CLI11::CLI11)
+target_compile_definitions(amosclimb PRIVATE AMOSCLIMB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
 amosclimb_warnings(amosclimb)
 
 if(AMOSCLIMB_TESTS)

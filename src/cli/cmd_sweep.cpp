@@ -1,5 +1,6 @@
 // amosclimb sweep / merge / check: the batch runner, shard merging and the regression check.
 #include <filesystem>
+#include <cstdlib>
 #include <iostream>
 
 #include "amosclimb/core/error.hpp"
@@ -20,6 +21,19 @@ struct SweepArgs {
   bool quiet = false;
 };
 
+// the success-rate plot beside the summary; a missing python or matplotlib only warns
+void plot_summary(const std::string& dir) {
+  const std::string script = std::string(AMOSCLIMB_SCRIPTS_DIR) + "/plot_sweep.py";
+  if (!std::filesystem::exists(script)) return;
+  const std::string cmd = "python3 -c 'import matplotlib' >/dev/null 2>&1 && python3 '" + script + "' '" + dir +
+                          "' >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::cerr << "note: no success-rate plot (needs python3-matplotlib)\n";
+  } else {
+    std::cout << "plot: " << dir << "/success_rate.png\n";
+  }
+}
+
 void finish_summary(const std::vector<std::string>& dirs, const std::string& out, const std::string& name) {
   const auto records = read_records(dirs);
   if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
@@ -33,6 +47,7 @@ void finish_summary(const std::vector<std::string>& dirs, const std::string& out
   write_summary(s, out);
   std::cout << summary_table(s);
   std::cout << "summary: " << out << "/summary.json\n";
+  plot_summary(out);
 }
 
 // the name a shard's own summary carries (the experiment may name itself other than its file)
@@ -61,12 +76,17 @@ int check(const std::string& summary_path, const std::string& baseline_path) {
   const SweepSummary s = read_summary(summary_path);
   const Baseline b = load_baseline(baseline_path);
   bool ok = true;
+  int checked = 0;
   for (const auto& base : b.rates) {
     const HeightSummary* h = nullptr;
     for (const auto& x : s.heights) {
       if (std::abs(x.height_m - base.height_m) < 1e-6) h = &x;
     }
-    if (!h) throw Error(located(summary_path, 0, "has no height " + std::to_string(base.height_m)));
+    if (!h) {
+      std::printf("%4.0f cm: not in this summary, not checked\n", base.height_m * 100);
+      continue;
+    }
+    ++checked;
     const double p = binomial_cdf(h->successes, h->trials, base.rate);
     const bool below = p < b.level;
     ok = ok && !below;
@@ -74,6 +94,7 @@ int check(const std::string& summary_path, const std::string& baseline_path) {
                 h->height_m * 100, h->successes, h->trials, 100 * base.rate, h->successes, h->trials,
                 base.rate, p, below ? "<" : ">=", b.level, below ? "FAIL, significantly below baseline" : "ok");
   }
+  if (checked == 0) throw Error(located(summary_path, 0, "shares no height with " + baseline_path));
   return ok ? 0 : 1;
 }
 

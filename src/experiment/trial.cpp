@@ -124,11 +124,17 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   const double frame_interval = hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
   FrameClock frames{hooks, frame_interval, std::lround(scenario.duration / frame_interval)};
   long step = 0;
+  using clock = std::chrono::steady_clock;
+  double sensors_s = 0.0, controller_s = 0.0, observer_s = 0.0;
   for (; step < total && !obs.decided(); ++step) {
     if (step % every == 0) {
+      const auto t0 = clock::now();
       const SensorFrame f = sensors.read(world);
+      const auto t1 = clock::now();
       const MotorCommand cmd = controller->step(f);
       world.set_targets(to_model_order(cmd, layout, model.joints.size()));
+      sensors_s += std::chrono::duration<double>(t1 - t0).count();
+      controller_s += std::chrono::duration<double>(clock::now() - t1).count();
       obs.on_control(world, f);
       if (hooks.on_control) {
         if (hooks.want_signals) append_row(row, f, cmd, *controller, world, layout, obs);
@@ -141,7 +147,9 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       ++step;
       break;
     }
+    const auto t3 = clock::now();
     obs.on_step(world);
+    observer_s += std::chrono::duration<double>(clock::now() - t3).count();
   }
   frames.emit_due(world, step == total);
   TrialResult r = obs.finish(world);
@@ -149,6 +157,11 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   r.steps = step;
   r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
+  r.profile_collision_s = world.collision_seconds();
+  r.profile_solver_s = world.solver_seconds();
+  r.profile_sensors_s = sensors_s;
+  r.profile_controller_s = controller_s;
+  r.profile_observer_s = observer_s;
   return r;
 }
 

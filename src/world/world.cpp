@@ -3,6 +3,7 @@
 
 #include <ode/ode.h>
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
@@ -295,6 +296,7 @@ struct World::Impl {
   }
 
   int feedback_count = 0;
+  double collision_s = 0.0, solver_s = 0.0;
 };
 
 World::World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
@@ -328,10 +330,13 @@ void World::set_targets(const std::vector<double>& targets) {
 
 StepStatus World::step() {
   Impl& w = *impl_;
+  using clock = std::chrono::steady_clock;
   w.feedback_count = 0;
   std::fill(w.contact_flags.begin(), w.contact_flags.end(), 0u);
+  const auto t0 = clock::now();
   dSpaceCollide2(reinterpret_cast<dGeomID>(w.robot_space), reinterpret_cast<dGeomID>(w.env_space), &w,
                  &Impl::near_callback);
+  const auto t1 = clock::now();
   w.apply_servos();
   w.remember_geometry();
   if (w.config.step == StepMethod::kQuickStep) {
@@ -340,6 +345,9 @@ StepStatus World::step() {
   } else {
     dWorldStep(w.world, w.config.dt);
   }
+  const auto t2 = clock::now();
+  w.collision_s += std::chrono::duration<double>(t1 - t0).count();
+  w.solver_s += std::chrono::duration<double>(t2 - t1).count();
   w.read_foot_forces();
   w.read_joint_torques();
   dJointGroupEmpty(w.contact_group);
@@ -348,6 +356,8 @@ StepStatus World::step() {
 }
 
 double World::time() const { return impl_->time; }
+double World::collision_seconds() const { return impl_->collision_s; }
+double World::solver_seconds() const { return impl_->solver_s; }
 const RobotModel& World::model() const { return impl_->model; }
 const WorldConfig& World::config() const { return impl_->config; }
 const std::vector<BoxObstacle>& World::obstacles() const { return impl_->obstacles; }

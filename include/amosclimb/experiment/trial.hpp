@@ -40,6 +40,9 @@ struct TrialResult {
   double max_backbone_deg = 0.0;
   double com_elevation_m = 0.0;      // highest com z minus start com z
   std::vector<double> final_pose;    // x y z qw qx qy qz of the rear trunk
+  // where the wall time went [s]
+  double profile_collision_s = 0.0, profile_solver_s = 0.0;
+  double profile_sensors_s = 0.0, profile_controller_s = 0.0, profile_observer_s = 0.0;
 };
 
 struct TrialHooks {

@@ -61,6 +61,10 @@ class World {
 
   std::vector<GeomView> geoms() const;
 
+  // wall time spent so far in collision detection and in the ode step [s]
+  double collision_seconds() const;
+  double solver_seconds() const;
+
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

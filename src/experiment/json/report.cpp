@@ -89,6 +89,9 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["max_backbone_deg"] = r.max_backbone_deg;
   j["com_elevation_m"] = r.com_elevation_m;
   j["final_pose"] = r.final_pose;
+  j["profile_s"] = {{"collision", r.profile_collision_s}, {"solver", r.profile_solver_s},
+                    {"sensors", r.profile_sensors_s}, {"controller", r.profile_controller_s},
+                    {"observer", r.profile_observer_s}};
   return j.dump(2);
 }
 

@@ -1,0 +1,116 @@
+// the command line: model summary, run output, and one-line setup errors with exit code 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+using test::run_cli;
+
+TEST(CliModel, JsonHasTheSummaryKeys) {
+  const auto r = run_cli("model " + test::amos2_urdf() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"total_mass_kg\": 4.2", "\"actuated_joints\": 19", "\"leg_length_m\": 0.175",
+                          "\"joints\"", "\"sensors\"", "\"effort\": 2.9", "\"parent\": \"trunk_front\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+}
+
+TEST(CliModel, TextSummaryNamesJointsAndSensors) {
+  const auto r = run_cli("model " + test::amos2_urdf());
+  ASSERT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("actuated joints: 19"), std::string::npos);
+  EXPECT_NE(r.out.find("us_left  ultrasonic on trunk_front"), std::string::npos);
+}
+
+TEST(CliModel, MissingUrdfIsExitTwoWithOneLine) {
+  const auto r = run_cli("model /nonexistent/amos.urdf");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/nonexistent/amos.urdf: error: cannot open the URDF file\n");
+}
+
+TEST(CliModel, MalformedXmlIsExitTwo) {
+  const std::string dir = test::temp_dir("cli_xml");
+  test::write_file(dir + "/bad.urdf", "<robot name=\"x\">\n<link name=\"a\">\n</robot>\n");
+  const auto r = run_cli("model " + dir + "/bad.urdf");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(dir + "/bad.urdf:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("malformed XML"), std::string::npos) << r.err;
+}
+
+std::string scenario_with(const std::string& name, const std::string& body) {
+  const std::string dir = test::temp_dir("cli_" + name);
+  const std::string path = dir + "/s.yaml";
+  test::write_file(path, body);
+  return path;
+}
+
+const std::string kUrdfLine = "robot:\n  urdf: " + test::amos2_urdf() + "\n";
+
+TEST(CliRun, UnknownKeyNamesFileLineAndKey) {
+  const auto path = scenario_with("unknown", "duration: 1\nworld:\n  obstacle_hieght: 3\n" + kUrdfLine);
+  const auto r = run_cli("run " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":3:3: error: unknown key 'world.obstacle_hieght'\n");
+}
+
+TEST(CliRun, WrongTypeNamesTheKey) {
+  const auto path = scenario_with("type", "duration: soon\n" + kUrdfLine);
+  const auto r = run_cli("run " + path);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, path + ":1:11: error: 'duration' must be a number\n");
+}
+
+TEST(CliRun, SetIsCheckedLikeTheFile) {
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dtt=0.001");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown key 'world.dtt'"), std::string::npos) << r.err;
+  const auto bad = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dt=-1");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("'world.dt' must be positive"), std::string::npos) << bad.err;
+}
+
+TEST(CliRun, MissingScenarioAndMissingUrdf) {
+  const auto r = run_cli("run /nonexistent/s.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "/nonexistent/s.yaml: error: cannot open the scenario file\n");
+  const auto path = scenario_with("nourdf", "duration: 1\nrobot:\n  urdf: missing.urdf\n");
+  const auto u = run_cli("run " + path);
+  EXPECT_EQ(u.exit_code, 2);
+  EXPECT_NE(u.err.find("missing.urdf: error: cannot open the URDF file"), std::string::npos) << u.err;
+}
+
+TEST(CliRun, TraceIsNotWrittenOnASetupError) {
+  const std::string dir = test::temp_dir("cli_trace");
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set duration=-1 --trace " +
+                         dir + "/t.csv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/t.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/t.csv.tmp"));
+}
+
+TEST(CliRun, JsonHasTheResultKeys) {
+  const std::string dir = test::temp_dir("cli_json");
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                         " --set duration=1 --json --trace " + dir + "/t.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"\"outcome\": \"completed\"", "\"sim_time_s\"", "\"wall_time_s\"", "\"real_time_factor\"",
+                          "\"max_torque_ratio\"", "\"trunk_height_m\""}) {
+    EXPECT_NE(r.out.find(key), std::string::npos) << key;
+  }
+  const std::string trace = test::read_file(dir + "/t.csv");
+  EXPECT_EQ(trace.rfind("time,target_R1_TC,angle_R1_TC,torque_R1_TC,", 0), 0u);
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 21);  // header + 20 control steps
+}
+
+TEST(CliRun, HeightMustBePositive) {
+  const auto r = run_cli("run " + test::source_path("scenarios/step_13cm.yaml") + " --height -0.1");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--height"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace amosclimb
