@@ -10,11 +10,21 @@ namespace {
 
 using test::run_cli;
 
+// the number after "key": in a json text
+double number_after(const std::string& json, const std::string& key) {
+  const auto p = json.find("\"" + key + "\":");
+  if (p == std::string::npos) return -1;
+  return std::stod(json.substr(p + key.size() + 3));
+}
+
 TEST(CliModel, JsonHasTheSummaryKeys) {
   const auto r = run_cli("model " + test::amos2_urdf() + " --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"\"total_mass_kg\": 4.2", "\"actuated_joints\": 19", "\"leg_length_m\": 0.175",
-                          "\"joints\"", "\"sensors\"", "\"effort\": 2.9", "\"parent\": \"trunk_front\""}) {
+  EXPECT_NEAR(number_after(r.out, "total_mass_kg"), 4.2, 0.042);
+  EXPECT_EQ(number_after(r.out, "actuated_joints"), 19);
+  EXPECT_NEAR(number_after(r.out, "leg_length_m"), 0.175, 0.005);
+  for (const char* key : {"\"joints\"", "\"sensors\"", "\"effort\": 2.9", "\"velocity\"", "\"lower\"",
+                          "\"parent\": \"trunk_front\"", "\"type\": \"ultrasonic\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
 }

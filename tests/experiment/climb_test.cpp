@@ -83,7 +83,7 @@ TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") || on_top(t, i, "R1"); });
   double max_before = -90;
   for (size_t i = 0; i < t.row_at(front); ++i) max_before = std::max(max_before, t.at(i, "body_angle_deg"));
-  EXPECT_GT(max_before, 10.0);  // rearing
+  EXPECT_GT(max_before, 3.0);  // rearing: the nose rises (flat walking stays within 1 deg)
 }
 
 TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {

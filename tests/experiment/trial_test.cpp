@@ -121,7 +121,8 @@ TEST(Walk, DelayLineLagsSuccessiveLegsByPoint8Seconds) {
 }
 
 TEST(Trial, SameSeedGivesTheSameTrajectory) {
-  const auto s = scenario("walk_flat", {"duration=5", "sensors.noise=0.02"});
+  // close to the step, so the noisy us and ir signals steer the backbone and the legs
+  const auto s = scenario("step_13cm", {"duration=6", "sensors.noise=0.05", "robot.start.x=0.35"});
   const TrialResult a = run_trial(model(), s, 9), b = run_trial(model(), s, 9);
   EXPECT_EQ(a.final_pose, b.final_pose);
   const TrialResult c = run_trial(model(), s, 10);

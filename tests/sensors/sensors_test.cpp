@@ -51,6 +51,7 @@ BoxObstacle box_ahead_of(const World& w, const Sensor& s, double gap) {
   BoxObstacle b;
   b.size = Vec3(0.05, 0.05, 0.05);
   b.center = p.position + dir * (gap + 0.025);
+  b.yaw = std::atan2(dir.y(), dir.x());  // face the sensor
   return b;
 }
 

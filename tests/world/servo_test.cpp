@@ -72,11 +72,24 @@ TEST(ServoInWorld, OverloadedJointGivesWayWithinItsEffortLimit) {
   double max_torque = 0.0;
   for (int i = 0; i < 200; ++i) {
     w.step();
-    max_torque = std::max(max_torque, std::abs(w.joint_torque(0)));
+    // until it rests on its stop (a stop's force is not the servo's)
+    if (w.joint_angle(0) > m.joints[0].lower + 0.05) max_torque = std::max(max_torque, std::abs(w.joint_torque(0)));
   }
   EXPECT_LT(w.joint_angle(0), -0.3);  // sagged down (+ is up)
   EXPECT_LE(max_torque, 2.9 * (1 + 1e-9));
   EXPECT_GT(max_torque, 2.8);  // it did push with all it has
+}
+
+TEST(ServoInWorld, FullEffortServoReadsTheStaticTorqueExactly) {
+  std::string xml = kArm;
+  xml.replace(xml.find("<mass value=\"1.0\"/>"), 19, "<mass value=\"0.2\"/>");
+  const RobotModel m = parse_urdf(xml, "arm.urdf");
+  ServoConfig stiff;
+  stiff.stiffness = 0.0;  // always the full effort: no compliance, no jitter
+  World w(m, WorldConfig{}, stiff, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
+  w.set_targets({0.0});
+  for (int i = 0; i < 600; ++i) w.step();
+  EXPECT_NEAR(w.joint_torque(0), 0.2 * 9.81 * 0.5, 1e-3);  // m g r through joint feedback
 }
 
 TEST(ServoInWorld, LightLoadIsHeldAtTheTarget) {
@@ -86,8 +99,16 @@ TEST(ServoInWorld, LightLoadIsHeldAtTheTarget) {
   World w(m, WorldConfig{}, ServoConfig{}, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
   w.set_targets({0.0});
   for (int i = 0; i < 400; ++i) w.step();
-  EXPECT_NEAR(w.joint_angle(0), 0.0, 0.03);  // 0.98 N m: compliant error under 2 deg
-  EXPECT_NEAR(std::abs(w.joint_torque(0)), 0.2 * 9.81 * 0.5, 0.05);
+  // the compliant servo jitters by a fraction of a degree: average over a second
+  double angle = 0.0, torque = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    w.step();
+    angle += w.joint_angle(0) / 200;
+    torque += w.joint_torque(0) / 200;
+    EXPECT_NEAR(w.joint_angle(0), 0.0, 0.03);  // within 2 deg
+  }
+  EXPECT_NEAR(angle, 0.0, 0.02);
+  EXPECT_NEAR(std::abs(torque), 0.2 * 9.81 * 0.5, 0.03);  // it carries the arm's weight
 }
 
 TEST(World, BlowUpIsReportedNotHidden) {
