@@ -36,22 +36,31 @@ function(amosclimb_warnings target)
 endfunction()
 
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/cli/")
+list(FILTER CORE_SOURCES EXCLUDE REGEX "src/(cli|render)/")
 add_library(amosclimb_core STATIC ${CORE_SOURCES})
+set_target_properties(amosclimb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(amosclimb_core PUBLIC include)
 target_include_directories(amosclimb_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(amosclimb_core PUBLIC AMOSCLIMB_VERSION="${PROJECT_VERSION}"
   PRIVATE dDOUBLE)
 target_link_libraries(amosclimb_core
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::ODE PkgConfig::OSMESA PkgConfig::TINYXML ${urdfdom_LIBRARIES}
-          yaml-cpp nlohmann_json::nlohmann_json PNG::PNG)
+  PRIVATE PkgConfig::ODE PkgConfig::TINYXML ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 amosclimb_warnings(amosclimb_core)
+
+# the renderer: a shared module that only `amosclimb render` loads (OSMesa maps ~45 MB of llvm)
+file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+add_library(amosclimb_render SHARED ${RENDER_SOURCES})
+set_target_properties(amosclimb_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_link_libraries(amosclimb_render PUBLIC amosclimb_core PRIVATE PkgConfig::OSMESA PNG::PNG)
+amosclimb_warnings(amosclimb_render)
 
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(amosclimb ${CLI_SOURCES})
-target_link_libraries(amosclimb PRIVATE amosclimb_core CLI11::CLI11)
-target_compile_definitions(amosclimb PRIVATE AMOSCLIMB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts")
+target_link_libraries(amosclimb PRIVATE amosclimb_core CLI11::CLI11 ${CMAKE_DL_LIBS})
+add_dependencies(amosclimb amosclimb_render)
+target_compile_definitions(amosclimb PRIVATE AMOSCLIMB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts"
+  AMOSCLIMB_RENDER_MODULE="$<TARGET_FILE:amosclimb_render>")
 amosclimb_warnings(amosclimb)
 
 if(AMOSCLIMB_TESTS)

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Writes models/amos2/amos2.urdf from the paper's Table I (run from the repo root).
 
 Frames: x forward, y left, z up. Every leg frame is yawed so that its x axis points outward

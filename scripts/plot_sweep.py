@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Success rate against step height with Wilson 95 % intervals and the paper's points.
 
 usage: plot_sweep.py SWEEP_DIR [OUT.png]   (reads SWEEP_DIR/summary.json)

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A Fig. 5-style figure from a climbing trace: TC, CTr, FTi and FC of the left front leg,
 the ultrasonic signal and the backbone output, with the phases shaded.
 

@@ -12,10 +12,10 @@
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
-#include "amosclimb/render/png_writer.hpp"
-#include "amosclimb/render/renderer.hpp"
+#include "amosclimb/render/frame_sink.hpp"
 #include "amosclimb/world/world.hpp"
 #include "commands.hpp"
+#include "render_module.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -60,12 +60,6 @@ CameraConfig::Kind parse_camera(const std::string& name) {
   fail("--camera", "expected side, chase or front, got '" + name + "'");
 }
 
-std::string frame_path(const std::string& dir, long index) {
-  char name[32];
-  std::snprintf(name, sizeof name, "frame_%06ld.png", index);
-  return (fs::path(dir) / name).string();
-}
-
 // frames of an earlier run would otherwise join the video
 void remove_old_frames(const std::string& dir) {
   const std::regex pattern("frame_[0-9]{6}\\.png(\\.tmp)?");
@@ -92,46 +86,6 @@ void make_video(const RenderOptions& o) {
                                std::to_string(status) + ")");
 }
 
-std::string time_text(const std::string& name, double t) {
-  char text[64];
-  std::snprintf(text, sizeof text, "  t=%.2f s", t);
-  return name + text;
-}
-
-// renders each frame as the trial reaches it; the last one is kept to add the outcome later
-class FrameWriter {
- public:
-  FrameWriter(const RobotModel& model, const CameraConfig& camera, const RenderOptions& o,
-              const std::string& name)
-      : renderer_(model, camera), options_(o), name_(name), trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
-
-  void write(const World& world) {
-    last_ = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
-    last_time_ = world.time();
-    Image shown = last_;
-    if (options_.overlay) draw_overlay(shown, time_text(name_, last_time_), renderer_.palette());
-    write_png(shown, frame_path(options_.out, count_++));
-  }
-
-  // the last frame again, its overlay now naming the outcome
-  void finish(const TrialResult& r) {
-    if (count_ == 0 || !options_.overlay) return;
-    draw_overlay(last_, time_text(name_, last_time_) + "  " + to_string(r.outcome), renderer_.palette());
-    write_png(last_, frame_path(options_.out, count_ - 1));
-  }
-
-  long count() const { return count_; }
-
- private:
-  Renderer renderer_;
-  const RenderOptions& options_;
-  std::string name_;
-  int trunk_;
-  Image last_;
-  double last_time_ = 0.0;
-  long count_ = 0;
-};
-
 int run(const RenderOptions& o) {
   CameraConfig camera;
   parse_size(o.size, camera);
@@ -149,15 +103,20 @@ int run(const RenderOptions& o) {
   if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
   remove_old_frames(o.out);
 
-  FrameWriter frames(model, camera, o, scenario.name);
+  FrameSinkConfig sink;
+  sink.camera = camera;
+  sink.out_dir = o.out;
+  sink.name = scenario.name;
+  sink.overlay = o.overlay;
+  const auto frames = load_frame_sink(model, sink);
   TrialHooks hooks;
   hooks.frame_interval_s = 1.0 / o.fps;
-  hooks.on_frame = [&](const World& world) { frames.write(world); };
+  hooks.on_frame = [&](const World& world) { frames->write(world); };
   const TrialResult r = run_trial(model, scenario, o.seed, hooks);
-  frames.finish(r);
+  frames->finish(to_string(r.outcome));
 
   std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed " << r.seed
-            << "), " << frames.count() << " frames in " << o.out << ", wall time " << r.wall_time_s << " s\n";
+            << "), " << frames->count() << " frames in " << o.out << ", wall time " << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
   if (!o.video.empty()) {
     make_video(o);

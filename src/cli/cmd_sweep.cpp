@@ -25,8 +25,10 @@ struct SweepArgs {
 void plot_summary(const std::string& dir) {
   const std::string script = std::string(AMOSCLIMB_SCRIPTS_DIR) + "/plot_sweep.py";
   if (!std::filesystem::exists(script)) return;
-  const std::string cmd = "python3 -c 'import matplotlib' >/dev/null 2>&1 && python3 '" + script + "' '" + dir +
-                          "' >/dev/null 2>&1";
+  // debian's python3-matplotlib belongs to /usr/bin/python3, which may not be first on the path
+  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " -c 'import matplotlib' >/dev/null 2>&1 && " + python + " '" + script +
+                          "' '" + dir + "' >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "note: no success-rate plot (needs python3-matplotlib)\n";
   } else {
