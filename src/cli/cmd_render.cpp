@@ -16,6 +16,7 @@
 #include "amosclimb/world/world.hpp"
 #include "commands.hpp"
 #include "render_module.hpp"
+#include "replay.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -24,6 +25,8 @@ namespace fs = std::filesystem;
 
 struct RenderOptions {
   std::string scenario;
+  std::string from;   // a sweep directory
+  std::string trial;  // a trial id in it
   std::string out;
   double fps = 30.0;  // [1/s]
   std::string size = "1280x720";
@@ -93,9 +96,18 @@ int run(const RenderOptions& o) {
   if (!o.video.empty() && !have_ffmpeg()) throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
 
   std::vector<std::string> sets = o.sets;
+  std::string scenario_path = o.scenario;
+  std::uint64_t seed = o.seed;
+  if (!o.from.empty()) {
+    const Replay replay = prepare_replay(o.from, o.trial);
+    scenario_path = replay.scenario;
+    sets.insert(sets.begin(), replay.sets.begin(), replay.sets.end());
+    seed = replay.seed;
+  }
+  if (scenario_path.empty()) throw Error("render: error: needs a SCENARIO.yaml or --from DIR --trial ID");
   if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
   if (o.duration) sets.push_back("duration=" + std::to_string(*o.duration));
-  const Scenario scenario = load_scenario(o.scenario, sets);
+  const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
 
   std::error_code ec;
@@ -112,7 +124,7 @@ int run(const RenderOptions& o) {
   TrialHooks hooks;
   hooks.frame_interval_s = 1.0 / o.fps;
   hooks.on_frame = [&](const World& world) { frames->write(world); };
-  const TrialResult r = run_trial(model, scenario, o.seed, hooks);
+  const TrialResult r = run_trial(model, scenario, seed, hooks);
   frames->finish(to_string(r.outcome));
 
   std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed " << r.seed
@@ -133,7 +145,9 @@ Action add_render_command(CLI::App& app) {
   auto height = std::make_shared<double>(0.0);
   auto duration = std::make_shared<double>(0.0);
   auto no_overlay = std::make_shared<bool>(false);
-  cmd->add_option("scenario", o->scenario, "the scenario YAML")->required();
+  cmd->add_option("scenario", o->scenario, "the scenario YAML");
+  cmd->add_option("--from", o->from, "render a recorded trial of this sweep directory");
+  cmd->add_option("--trial", o->trial, "the trial id to render (e.g. h0.130_t007)");
   cmd->add_option("--out", o->out, "directory for frame_000000.png, ...; old frames there are replaced")
       ->required();
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();

@@ -14,6 +14,7 @@
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
 #include "commands.hpp"
+#include "replay.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -29,34 +30,6 @@ struct RunOptions {
   std::optional<double> height;
 };
 
-// a recorded sweep trial: its scenario, overrides and seed, after checking nothing changed
-struct Replay {
-  std::string scenario;
-  std::vector<std::string> sets;
-  std::uint64_t seed = 0;
-  TrialRecord record;
-};
-
-Replay prepare_replay(const RunOptions& o) {
-  if (o.trial.empty()) throw Error("--from: error: needs --trial ID");
-  const SweepMeta meta = read_sweep_meta(o.from);
-  const auto records = read_records({o.from});
-  const auto it = std::find_if(records.begin(), records.end(), [&](const auto& r) { return r.id == o.trial; });
-  if (it == records.end()) throw Error(located(o.from, 0, "has no trial '" + o.trial + "'"));
-  const Experiment e = load_experiment(meta.experiment);
-  const Scenario probe = load_scenario(e.scenario, e.overrides);
-  std::ifstream s(e.scenario), u(probe.robot.urdf);
-  std::stringstream st, ut;
-  st << s.rdbuf();
-  ut << u.rdbuf();
-  const std::string hash = experiment_hash(e, st.str(), ut.str());
-  if (hash != it->config_hash) {
-    throw Error(located(o.from, 0, "the experiment, scenario or URDF changed since the sweep (hash " + hash +
-                                       ", recorded " + it->config_hash + ")"));
-  }
-  return Replay{e.scenario, it->overrides, it->seed, *it};
-}
-
 void print_replay(const TrialRecord& rec, const TrialResult& r) {
   const bool same_outcome = rec.outcome == r.outcome;
   const bool same_pose = rec.final_pose == r.final_pose;
@@ -71,7 +44,7 @@ int run(const RunOptions& o) {
   std::uint64_t seed = o.seed;
   std::optional<Replay> replay;
   if (!o.from.empty()) {
-    replay = prepare_replay(o);
+    replay = prepare_replay(o.from, o.trial);
     scenario_path = replay->scenario;
     sets.insert(sets.begin(), replay->sets.begin(), replay->sets.end());
     seed = replay->seed;

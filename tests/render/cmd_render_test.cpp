@@ -78,3 +78,23 @@ TEST(CmdRender, VideoWithoutFfmpegSaysHowToGetIt) {
 
 }  // namespace
 }  // namespace amosclimb
+
+namespace amosclimb {
+namespace {
+
+TEST(CmdRenderFrom, RendersARecordedSweepTrial) {
+  const std::string dir = test::temp_dir("render_from");
+  test::write_file(dir + "/e.yaml", "name: e\nscenario: " + test::source_path("scenarios/stand.yaml") +
+                                        "\nheights: [0.1]\ntrials: 1\nseed: 3\nset: [\"duration=0.5\"]\n");
+  ASSERT_EQ(test::run_cli("sweep " + dir + "/e.yaml --out " + dir + "/sweep --quiet").exit_code, 0);
+  const auto r = test::run_cli("render --from " + dir + "/sweep --trial h0.100_t000 --out " + dir +
+                               "/frames --fps 10 --size 64x48");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("5 frames"), std::string::npos) << r.out;
+  const auto bad = test::run_cli("render --from " + dir + "/sweep --trial h9.999_t000 --out " + dir + "/x");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("has no trial 'h9.999_t000'"), std::string::npos) << bad.err;
+}
+
+}  // namespace
+}  // namespace amosclimb
