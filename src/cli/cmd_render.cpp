@@ -31,6 +31,7 @@ struct RenderOptions {
   double fps = 30.0;  // [1/s]
   std::string size = "1280x720";
   std::string camera = "side";
+  double fov_deg = 45.0;  // vertical field of view
   std::uint64_t seed = 1;
   std::optional<double> height;    // [m]
   std::optional<double> duration;  // [s]
@@ -93,6 +94,8 @@ int run(const RenderOptions& o) {
   CameraConfig camera;
   parse_size(o.size, camera);
   camera.kind = parse_camera(o.camera);
+  if (!(o.fov_deg > 5 && o.fov_deg < 170)) fail("--fov", "must be in (5, 170) degrees");
+  camera.fov_deg = o.fov_deg;
   if (!o.video.empty() && !have_ffmpeg()) throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
 
   std::vector<std::string> sets = o.sets;
@@ -153,6 +156,7 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   cmd->add_option("--camera", o->camera, "side, chase or front")->capture_default_str();
+  cmd->add_option("--fov", o->fov_deg, "vertical field of view [deg]")->capture_default_str();
   cmd->add_option("--seed", o->seed, "trial seed")->capture_default_str();
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");

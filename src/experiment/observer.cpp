@@ -36,6 +36,7 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   start_com_z_ = world.robot_com().z();
   max_com_z_ = start_com_z_;
   window_start_x_ = start_pos_.x();
+  for (size_t j = 0; j < model.joints.size(); ++j) prev_angle_.push_back(world.joint_angle(static_cast<int>(j)));
 }
 
 double TrialObserver::pitch_deg(const World& world) const {
@@ -69,13 +70,7 @@ void TrialObserver::on_control(const World& world, const SensorFrame& f) {
 
 void TrialObserver::on_step(const World& world) {
   const double t = world.time();
-  for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j) {
-    const double ratio = std::abs(world.joint_torque(j)) / model_.joints[j].effort;
-    if (ratio > r_.max_torque_ratio) {
-      r_.max_torque_ratio = ratio;
-      r_.max_torque_joint = model_.joints[j].name;
-    }
-  }
+  observe_torques(world);
   for (int tib : tibias_) r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
   if ((world.link_contacts(rear_) | world.link_contacts(front_)) & kTouchGround) {
     if (!scenario_.step) r_.trunk_touched_ground = true;
@@ -90,6 +85,26 @@ void TrialObserver::on_step(const World& world) {
   r_.max_backbone_deg = std::max(r_.max_backbone_deg, std::abs(world.joint_angle(bj_)) * kRad2Deg);
   max_com_z_ = std::max(max_com_z_, world.robot_com().z());
   check_outcome(world);
+}
+
+// a joint whose angle was beyond its range when the step began leaned on its mechanical
+// stop: that torque is the stop's, not the servo's (whose motor ode caps at the effort)
+void TrialObserver::observe_torques(const World& world) {
+  for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j) {
+    const Joint& jt = model_.joints[j];
+    const double ratio = std::abs(world.joint_torque(j)) / jt.effort;
+    const bool on_stop = prev_angle_[j] < jt.lower || prev_angle_[j] > jt.upper;
+    if (on_stop) {
+      if (ratio > r_.max_stop_torque_ratio) {
+        r_.max_stop_torque_ratio = ratio;
+        r_.max_stop_torque_joint = jt.name;
+      }
+    } else if (ratio > r_.max_torque_ratio) {
+      r_.max_torque_ratio = ratio;
+      r_.max_torque_joint = jt.name;
+    }
+    prev_angle_[j] = world.joint_angle(j);
+  }
 }
 
 // the whole trunk (every corner of both segments) beyond the step's edge and above its top

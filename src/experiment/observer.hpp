@@ -23,6 +23,7 @@ class TrialObserver {
 
  private:
   void check_outcome(const World& world);
+  void observe_torques(const World& world);
   bool on_top(const World& world) const;
   double pitch_deg(const World& world) const;
   double roll_deg(const World& world) const;
@@ -33,6 +34,7 @@ class TrialObserver {
   int rear_ = -1, front_ = -1;
   int bj_ = -1;
   std::vector<int> tibias_;
+  std::vector<double> prev_angle_;  // joint angles when the current step began
   TrialResult r_;
   bool decided_ = false;
   Vec3 start_pos_;

@@ -64,6 +64,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   rec.max_backbone_deg = r.max_backbone_deg;
   rec.com_elevation_m = r.com_elevation_m;
   rec.max_torque_ratio = r.max_torque_ratio;
+  rec.max_torque_joint = r.max_torque_joint;
+  rec.max_stop_torque_ratio = r.max_stop_torque_ratio;
   rec.sim_time_s = r.sim_time_s;
   rec.wall_time_s = r.wall_time_s;
   rec.real_time_factor = r.real_time_factor;

@@ -15,6 +15,7 @@ namespace amosclimb {
 namespace {
 
 constexpr int kMaxFeedback = 512;  // foot contact points with force feedback per step
+constexpr double kStopMargin = 0.035;  // servo targets stay 2 deg inside the joint range [rad]
 
 void init_ode_once() {
   static std::once_flag flag;
@@ -324,7 +325,8 @@ void World::set_targets(const std::vector<double>& targets) {
   for (size_t j = 0; j < targets.size(); ++j) {
     const Joint& jt = impl_->model.joints[j];
     const double t = std::isfinite(targets[j]) ? targets[j] : impl_->targets[j];
-    impl_->targets[j] = std::clamp(t, jt.lower, jt.upper);
+    // a servo never drives into its own stop: a stop carries load the servo does not
+    impl_->targets[j] = std::clamp(t, jt.lower + kStopMargin, jt.upper - kStopMargin);
   }
 }
 

@@ -37,6 +37,8 @@ struct TrialRecord {
   double max_backbone_deg = 0.0;
   double com_elevation_m = 0.0;
   double max_torque_ratio = 0.0;
+  std::string max_torque_joint;
+  double max_stop_torque_ratio = 0.0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;

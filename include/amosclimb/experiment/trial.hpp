@@ -23,8 +23,10 @@ struct TrialResult {
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
   long steps = 0;
-  double max_torque_ratio = 0.0;
+  double max_torque_ratio = 0.0;        // servo torque / effort, joints within their range
   std::string max_torque_joint;
+  double max_stop_torque_ratio = 0.0;   // torque while a joint leaned on its mechanical stop
+  std::string max_stop_torque_joint;
   double trunk_height_m = 0.0;       // final rear trunk origin height
   double trunk_height_drift_m = 0.0; // max - min after 2 s of settling
   double max_foot_sink_m = 0.0;      // deepest foot penetration into the ground

@@ -33,7 +33,7 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // servo targets, one per model joint [rad]; clamped into the joint range
+  // servo targets, one per model joint [rad]; clamped 2 deg inside the joint range
   void set_targets(const std::vector<double>& targets);
   StepStatus step();
 

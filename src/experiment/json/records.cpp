@@ -22,6 +22,8 @@ std::string record_to_json(const TrialRecord& r) {
   j["max_backbone_deg"] = r.max_backbone_deg;
   j["com_elevation_m"] = r.com_elevation_m;
   j["max_torque_ratio"] = r.max_torque_ratio;
+  j["max_torque_joint"] = r.max_torque_joint;
+  j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor;
@@ -50,6 +52,8 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
     r.max_backbone_deg = j.value("max_backbone_deg", 0.0);
     r.com_elevation_m = j.value("com_elevation_m", 0.0);
     r.max_torque_ratio = j.value("max_torque_ratio", 0.0);
+    r.max_torque_joint = j.value("max_torque_joint", "");
+    r.max_stop_torque_ratio = j.value("max_stop_torque_ratio", 0.0);
     r.sim_time_s = j.value("sim_time_s", 0.0);
     r.wall_time_s = j.value("wall_time_s", 0.0);
     r.real_time_factor = j.value("real_time_factor", 0.0);

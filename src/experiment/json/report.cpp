@@ -74,6 +74,8 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["steps"] = r.steps;
   j["max_torque_ratio"] = r.max_torque_ratio;
   j["max_torque_joint"] = r.max_torque_joint;
+  j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
+  j["max_stop_torque_joint"] = r.max_stop_torque_joint;
   j["trunk_height_m"] = r.trunk_height_m;
   j["trunk_height_drift_m"] = r.trunk_height_drift_m;
   j["max_foot_sink_m"] = r.max_foot_sink_m;
