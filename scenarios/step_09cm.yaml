@@ -2,7 +2,7 @@
 name: step_09cm
 duration: 120.0
 world:
-  dt: 0.005
+  dt: 0.01
   step: worldstep
   step_obstacle:
     height: 0.09

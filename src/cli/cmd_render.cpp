@@ -78,7 +78,9 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-bool have_ffmpeg() { return std::system("command -v ffmpeg >/dev/null 2>&1") == 0; }
+bool have_ffmpeg() {
+  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+}
 
 void make_video(const RenderOptions& o) {
   std::ostringstream cmd;
@@ -86,8 +88,9 @@ void make_video(const RenderOptions& o) {
       << shell_quote((fs::path(o.out) / "frame_%06d.png").string()) << " -pix_fmt yuv420p "
       << shell_quote(o.video);
   const int status = std::system(cmd.str().c_str());
-  if (status != 0) throw Error("--video: error: ffmpeg failed making " + o.video + " (status " +
-                               std::to_string(status) + ")");
+  if (status != 0)
+    throw Error("--video: error: ffmpeg failed making " + o.video + " (status " +
+                std::to_string(status) + ")");
 }
 
 int run(const RenderOptions& o) {
@@ -96,7 +99,8 @@ int run(const RenderOptions& o) {
   camera.kind = parse_camera(o.camera);
   if (!(o.fov_deg > 5 && o.fov_deg < 170)) fail("--fov", "must be in (5, 170) degrees");
   camera.fov_deg = o.fov_deg;
-  if (!o.video.empty() && !have_ffmpeg()) throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
+  if (!o.video.empty() && !have_ffmpeg())
+    throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
 
   std::vector<std::string> sets = o.sets;
   std::string scenario_path = o.scenario;
@@ -107,7 +111,8 @@ int run(const RenderOptions& o) {
     sets.insert(sets.begin(), replay.sets.begin(), replay.sets.end());
     seed = replay.seed;
   }
-  if (scenario_path.empty()) throw Error("render: error: needs a SCENARIO.yaml or --from DIR --trial ID");
+  if (scenario_path.empty())
+    throw Error("render: error: needs a SCENARIO.yaml or --from DIR --trial ID");
   if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
   if (o.duration) sets.push_back("duration=" + std::to_string(*o.duration));
   const Scenario scenario = load_scenario(scenario_path, sets);
@@ -130,8 +135,9 @@ int run(const RenderOptions& o) {
   const TrialResult r = run_trial(model, scenario, seed, hooks);
   frames->finish(to_string(r.outcome));
 
-  std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed " << r.seed
-            << "), " << frames->count() << " frames in " << o.out << ", wall time " << r.wall_time_s << " s\n";
+  std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
+            << " s (seed " << r.seed << "), " << frames->count() << " frames in " << o.out
+            << ", wall time " << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
   if (!o.video.empty()) {
     make_video(o);
@@ -143,7 +149,8 @@ int run(const RenderOptions& o) {
 }  // namespace
 
 Action add_render_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "run one scenario and render it to png frames (off-screen)");
+  auto* cmd =
+      app.add_subcommand("render", "run one scenario and render it to png frames (off-screen)");
   auto o = std::make_shared<RenderOptions>();
   auto height = std::make_shared<double>(0.0);
   auto duration = std::make_shared<double>(0.0);
@@ -151,7 +158,8 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "the scenario YAML");
   cmd->add_option("--from", o->from, "render a recorded trial of this sweep directory");
   cmd->add_option("--trial", o->trial, "the trial id to render (e.g. h0.130_t007)");
-  cmd->add_option("--out", o->out, "directory for frame_000000.png, ...; old frames there are replaced")
+  cmd->add_option("--out", o->out,
+                  "directory for frame_000000.png, ...; old frames there are replaced")
       ->required();
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
@@ -160,7 +168,8 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "trial seed")->capture_default_str();
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
-  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")->allow_extra_args(false);
+  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")
+      ->allow_extra_args(false);
   cmd->add_option("--video", o->video, "also join the frames into this mp4 with ffmpeg");
   cmd->add_flag("--no-overlay", *no_overlay, "leave out the time and outcome text");
   return [o, height, duration, h, d, no_overlay] {

@@ -2,9 +2,9 @@
 #include <algorithm>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/experiment.hpp"
@@ -34,8 +34,10 @@ void print_replay(const TrialRecord& rec, const TrialResult& r) {
   const bool same_outcome = rec.outcome == r.outcome;
   const bool same_pose = rec.final_pose == r.final_pose;
   std::cout << "replay of " << rec.id << ": outcome " << to_string(r.outcome) << " (recorded "
-            << to_string(rec.outcome) << "), final pose " << (same_pose ? "identical" : "DIFFERENT") << "\n";
-  if (!same_outcome || !same_pose) throw Error("replay of " + rec.id + ": error: did not reproduce the record");
+            << to_string(rec.outcome) << "), final pose " << (same_pose ? "identical" : "DIFFERENT")
+            << "\n";
+  if (!same_outcome || !same_pose)
+    throw Error("replay of " + rec.id + ": error: did not reproduce the record");
 }
 
 int run(const RunOptions& o) {
@@ -49,7 +51,8 @@ int run(const RunOptions& o) {
     sets.insert(sets.begin(), replay->sets.begin(), replay->sets.end());
     seed = replay->seed;
   }
-  if (scenario_path.empty()) throw Error("run: error: needs a SCENARIO.yaml or --from DIR --trial ID");
+  if (scenario_path.empty())
+    throw Error("run: error: needs a SCENARIO.yaml or --from DIR --trial ID");
   if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
   const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
@@ -66,9 +69,9 @@ int run(const RunOptions& o) {
   if (o.json) {
     std::cout << trial_result_json(r, scenario.name) << "\n";
   } else {
-    std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s << " s (seed "
-              << r.seed << "), real-time factor " << r.real_time_factor << ", max torque ratio "
-              << r.max_torque_ratio << " (" << r.max_torque_joint << ")\n";
+    std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
+              << " s (seed " << r.seed << "), real-time factor " << r.real_time_factor
+              << ", max torque ratio " << r.max_torque_ratio << " (" << r.max_torque_joint << ")\n";
     if (!r.message.empty()) std::cout << "  " << r.message << "\n";
   }
   return 0;
@@ -86,7 +89,8 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "trial seed");
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_option("--trace", o->trace, "write a CSV trace, one row per control step");
-  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")->allow_extra_args(false);
+  cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")
+      ->allow_extra_args(false);
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   return [o, height, h] {
     if (h->count()) {

@@ -1,6 +1,6 @@
 // amosclimb sweep / merge / check: the batch runner, shard merging and the regression check.
-#include <filesystem>
 #include <cstdlib>
+#include <filesystem>
 #include <iostream>
 
 #include "amosclimb/core/error.hpp"
@@ -26,9 +26,10 @@ void plot_summary(const std::string& dir) {
   const std::string script = std::string(AMOSCLIMB_SCRIPTS_DIR) + "/plot_sweep.py";
   if (!std::filesystem::exists(script)) return;
   // debian's python3-matplotlib belongs to /usr/bin/python3, which may not be first on the path
-  const std::string python = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = python + " -c 'import matplotlib' >/dev/null 2>&1 && " + python + " '" + script +
-                          "' '" + dir + "' >/dev/null 2>&1";
+  const std::string python =
+      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string cmd = python + " -c 'import matplotlib' >/dev/null 2>&1 && " + python + " '" +
+                          script + "' '" + dir + "' >/dev/null 2>&1";
   if (std::system(cmd.c_str()) != 0) {
     std::cerr << "note: no success-rate plot (needs python3-matplotlib)\n";
   } else {
@@ -36,13 +37,16 @@ void plot_summary(const std::string& dir) {
   }
 }
 
-void finish_summary(const std::vector<std::string>& dirs, const std::string& out, const std::string& name) {
+void finish_summary(const std::vector<std::string>& dirs, const std::string& out,
+                    const std::string& name) {
   const auto records = read_records(dirs);
   if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
   const std::string hash = records.front().config_hash;
   for (const auto& r : records) {
     if (r.config_hash != hash) {
-      throw Error(located(r.id, 0, "was made with another configuration (hash " + r.config_hash + " vs " + hash + ")"));
+      throw Error(located(
+          r.id, 0,
+          "was made with another configuration (hash " + r.config_hash + " vs " + hash + ")"));
     }
   }
   const SweepSummary s = summarize(records, name, hash);
@@ -55,7 +59,8 @@ void finish_summary(const std::vector<std::string>& dirs, const std::string& out
 // the name a shard's own summary carries (the experiment may name itself other than its file)
 std::string experiment_name(const std::string& dir) {
   const SweepMeta meta = read_sweep_meta(dir);
-  if (std::filesystem::exists(dir + "/summary.json")) return read_summary(dir + "/summary.json").experiment;
+  if (std::filesystem::exists(dir + "/summary.json"))
+    return read_summary(dir + "/summary.json").experiment;
   return std::filesystem::path(meta.experiment).stem().string();
 }
 
@@ -92,9 +97,12 @@ int check(const std::string& summary_path, const std::string& baseline_path) {
     const double p = binomial_cdf(h->successes, h->trials, base.rate);
     const bool below = p < b.level;
     ok = ok && !below;
-    std::printf("%4.0f cm: %d/%d climbed, baseline %.0f %%: P(X <= %d | n = %d, p = %.2f) = %.4f %s %.2f: %s\n",
-                h->height_m * 100, h->successes, h->trials, 100 * base.rate, h->successes, h->trials,
-                base.rate, p, below ? "<" : ">=", b.level, below ? "FAIL, significantly below baseline" : "ok");
+    std::printf(
+        "%4.0f cm: %d/%d climbed, baseline %.0f %%: P(X <= %d | n = %d, p = %.2f) = %.4f %s %.2f: "
+        "%s\n",
+        h->height_m * 100, h->successes, h->trials, 100 * base.rate, h->successes, h->trials,
+        base.rate, p, below ? "<" : ">=", b.level,
+        below ? "FAIL, significantly below baseline" : "ok");
   }
   if (checked == 0) throw Error(located(summary_path, 0, "shares no height with " + baseline_path));
   return ok ? 0 : 1;
@@ -110,7 +118,8 @@ Action add_sweep_command(CLI::App& app) {
   cmd->add_option("--jobs", a->jobs, "parallel trials (default: all cores)");
   cmd->add_flag("--resume", a->resume, "skip trials already recorded in --out");
   cmd->add_option("--shard", a->shard, "run only share I of N (0-based I/N)");
-  cmd->add_option("--shard-count", a->shard_count, "N for index-only schedulers (JOB_COMPLETION_INDEX)");
+  cmd->add_option("--shard-count", a->shard_count,
+                  "N for index-only schedulers (JOB_COMPLETION_INDEX)");
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   return [a] { return sweep(*a); };
 }
@@ -129,7 +138,8 @@ Action add_merge_command(CLI::App& app) {
 }
 
 Action add_check_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("check", "fail when a success rate is significantly below its baseline");
+  auto* cmd =
+      app.add_subcommand("check", "fail when a success rate is significantly below its baseline");
   auto summary = std::make_shared<std::string>();
   auto baseline = std::make_shared<std::string>();
   cmd->add_option("summary", *summary, "summary.json of a sweep")->required();

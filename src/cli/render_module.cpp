@@ -15,10 +15,12 @@ std::unique_ptr<FrameSink> load_frame_sink(const RobotModel& model, const FrameS
   // kept loaded for the life of the process: the sink's code lives there
   static void* handle = nullptr;
   if (!handle) handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw Error(located(path, 0, std::string("cannot load the renderer module: ") + dlerror()));
+  if (!handle)
+    throw Error(located(path, 0, std::string("cannot load the renderer module: ") + dlerror()));
   using Create = FrameSink* (*)(const RobotModel&, const FrameSinkConfig&);
   auto create = reinterpret_cast<Create>(dlsym(handle, "amosclimb_create_frame_sink"));
-  if (!create) throw Error(located(path, 0, "the renderer module has no amosclimb_create_frame_sink"));
+  if (!create)
+    throw Error(located(path, 0, "the renderer module has no amosclimb_create_frame_sink"));
   return std::unique_ptr<FrameSink>(create(model, config));
 }
 

@@ -4,7 +4,9 @@
 
 namespace amosclimb {
 namespace {
-double linear_threshold(double a) { return std::max(0.0, a); }
+double linear_threshold(double a) {
+  return std::max(0.0, a);
+}
 }  // namespace
 
 double BackboneControl::step(const BjcInputs& in) {

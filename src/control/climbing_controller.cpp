@@ -6,12 +6,18 @@
 namespace amosclimb {
 namespace {
 
-double no_contact(double fc) { return 0.5 * (fc + 1.0); }  // fc +1/-1 -> 1/0
+double no_contact(double fc) {
+  return 0.5 * (fc + 1.0);
+}  // fc +1/-1 -> 1/0
 
 class ClimbingController : public Controller {
  public:
   explicit ClimbingController(const ControllerConfig& c)
-      : config_(c), nlc_(c.nlc), us_(c.us_preprocessing), bjc_(c.bjc), reflexes_(make_reflexes(c)) {}
+      : config_(c),
+        nlc_(c.nlc),
+        us_(c.us_preprocessing),
+        bjc_(c.bjc),
+        reflexes_(make_reflexes(c)) {}
 
   MotorCommand step(const SensorFrame& s) override {
     const auto& legs = nlc_.step();
@@ -41,15 +47,28 @@ class ClimbingController : public Controller {
 
   void signal_values(std::vector<double>& v) const override {
     const auto& b = bjc_.neurons();
-    const double head[] = {nlc_.cpg().output(0), nlc_.cpg().output(1), nlc_.pp(), nlc_.psn().ctr,
-                           nlc_.psn().fti, nlc_.vrn_left(), nlc_.vrn_right(), us_.output(),
-                           b[kUp], b[kSd], b[kSu], b[kNd], b[kNu], bjc_.sigma_bj()};
+    const double head[] = {nlc_.cpg().output(0),
+                           nlc_.cpg().output(1),
+                           nlc_.pp(),
+                           nlc_.psn().ctr,
+                           nlc_.psn().fti,
+                           nlc_.vrn_left(),
+                           nlc_.vrn_right(),
+                           us_.output(),
+                           b[kUp],
+                           b[kSd],
+                           b[kSu],
+                           b[kNd],
+                           b[kNu],
+                           bjc_.sigma_bj()};
     v.insert(v.end(), std::begin(head), std::end(head));
     for (int leg = 0; leg < kLegs; ++leg) {
       const LegReflexes& r = reflexes_[leg];
-      const double row[] = {premotor_.tc[leg], premotor_.ctr[leg], premotor_.fti[leg],
-                            nlc_.legs()[leg].swing ? 1.0 : 0.0, r.forward_model(), r.delta(),
-                            r.delta_star(), r.ir_preprocessed(), r.sigma_e()};
+      const double row[] = {premotor_.tc[leg],  premotor_.ctr[leg],
+                            premotor_.fti[leg], nlc_.legs()[leg].swing ? 1.0 : 0.0,
+                            r.forward_model(),  r.delta(),
+                            r.delta_star(),     r.ir_preprocessed(),
+                            r.sigma_e()};
       v.insert(v.end(), std::begin(row), std::end(row));
     }
   }

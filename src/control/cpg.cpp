@@ -40,7 +40,9 @@ So2Cpg::So2Cpg(double mi) : net_(make_so2(mi)), mi_(mi) {
   period_ = crossings > 1 ? static_cast<double>(last - first) / (crossings - 1) : 0.0;
 }
 
-void So2Cpg::step() { net_.step(); }
+void So2Cpg::step() {
+  net_.step();
+}
 
 double So2Cpg::fraction_above(double threshold) const {
   NeuralNet probe = make_so2(mi_);

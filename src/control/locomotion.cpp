@@ -41,7 +41,8 @@ Locomotion::Locomotion(const LocomotionConfig& c)
       psn_(c.cpg.pp_threshold),
       delay_(5 * c.delay_steps + 1, {0, 0, -1, -1, 0}) {
   // start at the requested phase by free-running the oscillator
-  const int skip = static_cast<int>(std::lround(c.initial_phase / (2 * M_PI) * cpg_.period_steps()));
+  const int skip =
+      static_cast<int>(std::lround(c.initial_phase / (2 * M_PI) * cpg_.period_steps()));
   for (int i = 0; i < skip + 200; ++i) step();
 }
 

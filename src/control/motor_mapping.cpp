@@ -5,7 +5,9 @@
 namespace amosclimb {
 namespace {
 
-double to_rad(const JointMap& m, double signal) { return (m.mid + m.half * signal) * M_PI / 180.0; }
+double to_rad(const JointMap& m, double signal) {
+  return (m.mid + m.half * signal) * M_PI / 180.0;
+}
 
 const JointMap& tc_map(int leg, const MotorMappingConfig& c) {
   const int pos = leg % 3;  // 0 front, 1 middle, 2 hind

@@ -7,10 +7,14 @@ namespace amosclimb {
 
 double transfer(Transfer f, double a) {
   switch (f) {
-    case Transfer::kSigmoid: return 1.0 / (1.0 + std::exp(-a));
-    case Transfer::kTanh: return std::tanh(a);
-    case Transfer::kLinear: return a;
-    case Transfer::kLinearThreshold: return std::max(0.0, a);
+    case Transfer::kSigmoid:
+      return 1.0 / (1.0 + std::exp(-a));
+    case Transfer::kTanh:
+      return std::tanh(a);
+    case Transfer::kLinear:
+      return a;
+    case Transfer::kLinearThreshold:
+      return std::max(0.0, a);
   }
   return a;
 }
@@ -34,6 +38,8 @@ void NeuralNet::step(const Eigen::VectorXd& input) {
   for (int i = 0; i < size(); ++i) output_(i) = transfer(transfer_[i], activity_(i));
 }
 
-void NeuralNet::step() { step(Eigen::VectorXd::Zero(size())); }
+void NeuralNet::step() {
+  step(Eigen::VectorXd::Zero(size()));
+}
 
 }  // namespace amosclimb

@@ -33,6 +33,8 @@ PsnOutput Psn::step(double c0, double c1, double phase_switch) {
   return output();
 }
 
-PsnOutput Psn::output() const { return PsnOutput{net_.output(5), net_.output(6)}; }
+PsnOutput Psn::output() const {
+  return PsnOutput{net_.output(5), net_.output(6)};
+}
 
 }  // namespace amosclimb

@@ -15,7 +15,9 @@ double yaw_of(const Pose& p) {
   return std::atan2(x.y(), x.x());
 }
 
-double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double wrap(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 }  // namespace
 
@@ -25,7 +27,8 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   front_ = model.link_index("trunk_front");
   bj_ = model.joint_index("BJ");
   if (rear_ < 0 || front_ < 0 || bj_ < 0) {
-    throw Error(located(model.source, 0, "the model needs links trunk_rear, trunk_front and joint BJ"));
+    throw Error(
+        located(model.source, 0, "the model needs links trunk_rear, trunk_front and joint BJ"));
   }
   for (int leg = 0; leg < kLegs; ++leg) {
     tibias_.push_back(model.link_index(std::string(leg_name(leg)) + "_tibia"));
@@ -36,7 +39,8 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   start_com_z_ = world.robot_com().z();
   max_com_z_ = start_com_z_;
   window_start_x_ = start_pos_.x();
-  for (size_t j = 0; j < model.joints.size(); ++j) prev_angle_.push_back(world.joint_angle(static_cast<int>(j)));
+  for (size_t j = 0; j < model.joints.size(); ++j)
+    prev_angle_.push_back(world.joint_angle(static_cast<int>(j)));
 }
 
 double TrialObserver::pitch_deg(const World& world) const {
@@ -71,7 +75,8 @@ void TrialObserver::on_control(const World& world, const SensorFrame& f) {
 void TrialObserver::on_step(const World& world) {
   const double t = world.time();
   observe_torques(world);
-  for (int tib : tibias_) r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
+  for (int tib : tibias_)
+    r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
   if ((world.link_contacts(rear_) | world.link_contacts(front_)) & kTouchGround) {
     if (!scenario_.step) r_.trunk_touched_ground = true;
   }
@@ -116,7 +121,8 @@ bool TrialObserver::on_top(const World& world) const {
       if (shape.type != ShapeType::kBox) continue;
       for (int c = 0; c < 8; ++c) {
         const Vec3 half = 0.5 * shape.size;
-        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(), (c & 4 ? 1 : -1) * half.z());
+        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                          (c & 4 ? 1 : -1) * half.z());
         const Vec3 w = p.apply(shape.origin.apply(corner));
         if (w.x() <= s.distance || w.x() >= s.distance + s.depth) return false;
         if (w.z() < s.height - 0.01) return false;

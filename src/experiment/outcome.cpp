@@ -4,12 +4,18 @@ namespace amosclimb {
 
 const char* to_string(Outcome o) {
   switch (o) {
-    case Outcome::kCompleted: return "completed";
-    case Outcome::kClimbed: return "climbed";
-    case Outcome::kStuck: return "stuck";
-    case Outcome::kFell: return "fell";
-    case Outcome::kTimeout: return "timeout";
-    case Outcome::kNumericalFailure: return "numerical_failure";
+    case Outcome::kCompleted:
+      return "completed";
+    case Outcome::kClimbed:
+      return "climbed";
+    case Outcome::kStuck:
+      return "stuck";
+    case Outcome::kFell:
+      return "fell";
+    case Outcome::kTimeout:
+      return "timeout";
+    case Outcome::kNumericalFailure:
+      return "numerical_failure";
   }
   return "?";
 }

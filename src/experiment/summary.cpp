@@ -36,13 +36,15 @@ namespace {
 
 std::string outcome_list(const HeightSummary& h) {
   std::string o;
-  for (const auto& kv : h.outcomes) o += (o.empty() ? "" : " ") + kv.first + "=" + std::to_string(kv.second);
+  for (const auto& kv : h.outcomes)
+    o += (o.empty() ? "" : " ") + kv.first + "=" + std::to_string(kv.second);
   return o;
 }
 
 std::string summary_csv(const SweepSummary& s) {
   std::ostringstream o;
-  o << "height_m,trials,successes,rate,wilson95_lo,wilson95_hi,paper_rate,climbed,stuck,fell,timeout,"
+  o << "height_m,trials,successes,rate,wilson95_lo,wilson95_hi,paper_rate,climbed,stuck,fell,"
+       "timeout,"
        "numerical_failure\n";
   for (const auto& h : s.heights) {
     auto count = [&](const char* k) {
@@ -50,9 +52,10 @@ std::string summary_csv(const SweepSummary& s) {
       return it == h.outcomes.end() ? 0 : it->second;
     };
     char line[256];
-    std::snprintf(line, sizeof line, "%.3f,%d,%d,%.4f,%.4f,%.4f,%.2f,%d,%d,%d,%d,%d\n", h.height_m, h.trials,
-                  h.successes, h.rate, h.wilson_lo, h.wilson_hi, h.paper_rate, count("climbed"),
-                  count("stuck"), count("fell"), count("timeout"), count("numerical_failure"));
+    std::snprintf(line, sizeof line, "%.3f,%d,%d,%.4f,%.4f,%.4f,%.2f,%d,%d,%d,%d,%d\n", h.height_m,
+                  h.trials, h.successes, h.rate, h.wilson_lo, h.wilson_hi, h.paper_rate,
+                  count("climbed"), count("stuck"), count("fell"), count("timeout"),
+                  count("numerical_failure"));
     o << line;
   }
   return o.str();

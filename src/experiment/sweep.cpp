@@ -77,7 +77,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
 }
 
 // the worker: runs one trial and writes its record; never returns
-[[noreturn]] void run_worker(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir) {
+[[noreturn]] void run_worker(const SweepContext& ctx, const TrialSpec& spec,
+                             const std::string& dir) {
   int code = 0;
   try {
     const Scenario s = parse_scenario(ctx.scenario_text, ctx.experiment.scenario, spec.overrides);
@@ -92,17 +93,20 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
 }
 
 // a worker that died without a record: the trial is recorded as a numerical failure
-void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir, int status) {
+void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
+                  int status) {
   TrialResult r;
   r.outcome = Outcome::kNumericalFailure;
-  r.message = WIFSIGNALED(status) ? "worker killed by signal " + std::to_string(WTERMSIG(status))
-                                  : "worker exited with code " + std::to_string(WEXITSTATUS(status));
+  r.message = WIFSIGNALED(status)
+                  ? "worker killed by signal " + std::to_string(WTERMSIG(status))
+                  : "worker exited with code " + std::to_string(WEXITSTATUS(status));
   write_atomically(trial_path(dir, spec), record_to_json(make_record(spec, r, ctx.hash)));
 }
 
 class Progress {
  public:
-  Progress(int total, bool enabled) : total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
+  Progress(int total, bool enabled)
+      : total_(total), enabled_(enabled), tty_(isatty(STDERR_FILENO)) {}
 
   void done(const TrialSpec& spec, Outcome o) {
     ++done_;
@@ -140,7 +144,8 @@ Outcome outcome_of(const std::string& path) {
 void remove_stale_temporaries(const std::string& dir) {
   for (const std::string& d : {dir, dir + "/trials"}) {
     for (const auto& entry : fs::directory_iterator(d)) {
-      if (entry.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(entry.path());
+      if (entry.path().filename().string().find(".tmp.") != std::string::npos)
+        fs::remove(entry.path());
     }
   }
 }
@@ -168,9 +173,10 @@ std::vector<TrialSpec> pending_trials(const Experiment& e, const SweepOptions& o
 
 void write_meta(const SweepContext& ctx, const std::string& dir) {
   std::ostringstream m;
-  m << "{\n  \"experiment\": \"" << fs::absolute(ctx.experiment.source).string() << "\",\n  \"scenario\": \""
-    << fs::absolute(ctx.experiment.scenario).string() << "\",\n  \"config_hash\": \"" << ctx.hash
-    << "\",\n  \"version\": \"" << AMOSCLIMB_VERSION << "\"\n}\n";
+  m << "{\n  \"experiment\": \"" << fs::absolute(ctx.experiment.source).string()
+    << "\",\n  \"scenario\": \"" << fs::absolute(ctx.experiment.scenario).string()
+    << "\",\n  \"config_hash\": \"" << ctx.hash << "\",\n  \"version\": \"" << AMOSCLIMB_VERSION
+    << "\"\n}\n";
   write_atomically(dir + "/sweep.json", m.str());
 }
 
@@ -249,7 +255,8 @@ bool env_int(const char* name, long& out) {
   if (!v || !*v) return false;
   char* end = nullptr;
   out = std::strtol(v, &end, 10);
-  if (*end != '\0') throw Error(std::string("environment: error: ") + name + "='" + v + "' is not an integer");
+  if (*end != '\0')
+    throw Error(std::string("environment: error: ") + name + "='" + v + "' is not an integer");
   return true;
 }
 
@@ -260,7 +267,8 @@ Shard shard_from_environment(int explicit_count) {
   if (env_int("SLURM_ARRAY_TASK_ID", id)) {
     if (!env_int("SLURM_ARRAY_TASK_COUNT", count)) {
       if (!env_int("SLURM_ARRAY_TASK_MIN", lo) || !env_int("SLURM_ARRAY_TASK_MAX", hi)) {
-        throw Error("environment: error: SLURM_ARRAY_TASK_ID without SLURM_ARRAY_TASK_COUNT or MIN/MAX");
+        throw Error(
+            "environment: error: SLURM_ARRAY_TASK_ID without SLURM_ARRAY_TASK_COUNT or MIN/MAX");
       }
       count = hi - lo + 1;
       id -= lo;
@@ -273,13 +281,15 @@ Shard shard_from_environment(int explicit_count) {
   } else if (env_int("AWS_BATCH_JOB_ARRAY_INDEX", id)) {
     if (!env_int("AWS_BATCH_JOB_ARRAY_SIZE", count)) {
       count = explicit_count;
-      if (count < 1) throw Error("environment: error: AWS_BATCH_JOB_ARRAY_INDEX needs AWS_BATCH_JOB_ARRAY_SIZE");
+      if (count < 1)
+        throw Error("environment: error: AWS_BATCH_JOB_ARRAY_INDEX needs AWS_BATCH_JOB_ARRAY_SIZE");
     }
   } else {
     return Shard{};
   }
   if (count < 1 || id < 0 || id >= count) {
-    throw Error("environment: error: array index " + std::to_string(id) + " outside 0.." + std::to_string(count - 1));
+    throw Error("environment: error: array index " + std::to_string(id) + " outside 0.." +
+                std::to_string(count - 1));
   }
   return Shard{static_cast<int>(id), static_cast<int>(count)};
 }

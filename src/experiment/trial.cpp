@@ -15,7 +15,6 @@
 namespace amosclimb {
 namespace {
 
-
 // joint angles of the stance posture in model order
 std::vector<double> start_angles(const RobotModel& model, const JointLayout& layout,
                                  const MotorCommand& posture) {
@@ -118,10 +117,12 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   World world(model, scenario.world, scenario.servo, scenario_boxes(scenario), base, angles);
   TrialObserver obs(model, scenario, world);
 
-  const int every = static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
+  const int every =
+      static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
   const long total = std::lround(scenario.duration / scenario.world.dt);
   std::vector<double> row;
-  const double frame_interval = hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
+  const double frame_interval =
+      hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
   FrameClock frames{hooks, frame_interval, std::lround(scenario.duration / frame_interval)};
   long step = 0;
   using clock = std::chrono::steady_clock;
@@ -155,7 +156,8 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   TrialResult r = obs.finish(world);
   r.seed = seed;
   r.steps = step;
-  r.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  r.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   r.real_time_factor = r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0;
   r.profile_collision_s = world.collision_seconds();
   r.profile_solver_s = world.solver_seconds();

@@ -54,9 +54,12 @@ double RobotModel::leg_length(const std::string& leg) const {
 
 const char* to_string(SensorType type) {
   switch (type) {
-    case SensorType::kContact: return "contact";
-    case SensorType::kInfrared: return "infrared";
-    case SensorType::kUltrasonic: return "ultrasonic";
+    case SensorType::kContact:
+      return "contact";
+    case SensorType::kInfrared:
+      return "infrared";
+    case SensorType::kUltrasonic:
+      return "ultrasonic";
   }
   return "?";
 }

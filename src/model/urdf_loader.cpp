@@ -1,8 +1,8 @@
 // the only urdfdom user: reads a urdf, checks it with line numbers, builds a RobotModel.
 #include "amosclimb/model/urdf_loader.hpp"
 
-#include <tinyxml.h>
 #include <console_bridge/console.h>
+#include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
@@ -29,8 +29,8 @@ double attr_double(const Source& src, const TiXmlElement* e, const char* name) {
   char* end = nullptr;
   const double v = std::strtod(text, &end);
   if (end == text || *end != '\0' || !std::isfinite(v)) {
-    src.fail(e, std::string("<") + e->Value() + "> attribute '" + name + "' is not a finite number: '" +
-                    text + "'");
+    src.fail(e, std::string("<") + e->Value() + "> attribute '" + name +
+                    "' is not a finite number: '" + text + "'");
   }
   return v;
 }
@@ -78,7 +78,8 @@ void check_joint(const Source& src, const TiXmlElement* joint) {
     }
   }
   if (attr_double(src, limit, "effort") <= 0 || attr_double(src, limit, "velocity") <= 0) {
-    src.fail(limit, "joint '" + element_name(joint) + "' needs positive effort and velocity limits");
+    src.fail(limit,
+             "joint '" + element_name(joint) + "' needs positive effort and velocity limits");
   }
   if (attr_double(src, limit, "lower") >= attr_double(src, limit, "upper")) {
     src.fail(limit, "joint '" + element_name(joint) + "' has lower >= upper");
@@ -139,14 +140,16 @@ Sensor parse_sensor(const Source& src, const TiXmlElement* e, const RobotModel& 
   if (t == "contact") {
     s.type = SensorType::kContact;
     const TiXmlElement* c = e->FirstChildElement("contact");
-    if (!c || !c->Attribute("collision")) src.fail(e, "sensor '" + s.name + "' needs <contact collision=...>");
+    if (!c || !c->Attribute("collision"))
+      src.fail(e, "sensor '" + s.name + "' needs <contact collision=...>");
     s.collision = c->Attribute("collision");
     s.threshold_n = attr_double(src, c, "threshold");
   } else if (t == "infrared" || t == "ultrasonic") {
     s.type = t == "infrared" ? SensorType::kInfrared : SensorType::kUltrasonic;
     parse_ray(src, e, s);
   } else {
-    src.fail(e, "sensor '" + s.name + "' has unknown type '" + t + "' (contact, infrared, ultrasonic)");
+    src.fail(
+        e, "sensor '" + s.name + "' has unknown type '" + t + "' (contact, infrared, ultrasonic)");
   }
   return s;
 }
@@ -250,7 +253,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
-    throw Error(located(source_name, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc()));
+    throw Error(
+        located(source_name, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc()));
   }
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot") {
@@ -260,7 +264,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   const auto urdf_model = urdf::parseURDF(xml);
   if (!urdf_model) {
-    throw Error(located(source_name, 0, "urdfdom rejected the model (a missing link, a loop or a bad value)"));
+    throw Error(located(source_name, 0,
+                        "urdfdom rejected the model (a missing link, a loop or a bad value)"));
   }
   RobotModel model;
   model.name = urdf_model->getName();

@@ -66,7 +66,9 @@ constexpr Glyph kGlyphs[] = {
 constexpr std::array<std::uint8_t, kGlyphHeight> kUnknown = {0b11111, 0b10001, 0b10001, 0b10001,
                                                              0b10001, 0b10001, 0b11111};
 
-std::uint8_t to_byte(float v) { return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f); }
+std::uint8_t to_byte(float v) {
+  return static_cast<std::uint8_t>(std::clamp(v, 0.0f, 1.0f) * 255.0f + 0.5f);
+}
 
 // one filled square of scale x scale pixels, clipped
 void fill_block(Image& image, int x0, int y0, int scale, const std::uint8_t rgb[3]) {

@@ -8,7 +8,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-double rad(double deg) { return deg * kPi / 180.0; }
+double rad(double deg) {
+  return deg * kPi / 180.0;
+}
 
 }  // namespace
 

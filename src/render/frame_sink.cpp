@@ -24,13 +24,16 @@ std::string time_text(const std::string& name, double t) {
 class PngFrameSink : public FrameSink {
  public:
   PngFrameSink(const RobotModel& model, const FrameSinkConfig& c)
-      : renderer_(model, c.camera), config_(c), trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
+      : renderer_(model, c.camera),
+        config_(c),
+        trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
 
   void write(const World& world) override {
     last_ = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
     last_time_ = world.time();
     Image shown = last_;
-    if (config_.overlay) draw_overlay(shown, time_text(config_.name, last_time_), renderer_.palette());
+    if (config_.overlay)
+      draw_overlay(shown, time_text(config_.name, last_time_), renderer_.palette());
     write_png(shown, frame_path(config_.out_dir, count_++));
   }
 
@@ -60,6 +63,6 @@ std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameS
 }  // namespace amosclimb
 
 amosclimb::FrameSink* amosclimb_create_frame_sink(const amosclimb::RobotModel& model,
-                                                   const amosclimb::FrameSinkConfig& config) {
+                                                  const amosclimb::FrameSinkConfig& config) {
   return amosclimb::make_frame_sink(model, config).release();
 }

@@ -15,7 +15,8 @@ void push(std::vector<float>& out, double x, double y, double z) {
 }
 
 // two triangles a b c, a c d with one shared normal
-void quad(Mesh& m, const double* a, const double* b, const double* c, const double* d, const double* n) {
+void quad(Mesh& m, const double* a, const double* b, const double* c, const double* d,
+          const double* n) {
   for (const double* p : {a, b, c, a, c, d}) {
     push(m.vertices, p[0], p[1], p[2]);
     push(m.normals, n[0], n[1], n[2]);
@@ -79,7 +80,8 @@ Mesh unit_cylinder(int slices) {
   for (int i = 0; i < slices; ++i) {
     const double u0 = 2 * kPi * i / slices, u1 = 2 * kPi * (i + 1) / slices;
     const double c0 = std::cos(u0), s0 = std::sin(u0), c1 = std::cos(u1), s1 = std::sin(u1);
-    const double a[3] = {c0, s0, -0.5}, b[3] = {c1, s1, -0.5}, c[3] = {c1, s1, 0.5}, d[3] = {c0, s0, 0.5};
+    const double a[3] = {c0, s0, -0.5}, b[3] = {c1, s1, -0.5}, c[3] = {c1, s1, 0.5},
+                 d[3] = {c0, s0, 0.5};
     const double n0[3] = {c0, s0, 0}, n1[3] = {c1, s1, 0};
     const double* normal_of[6] = {n0, n1, n1, n0, n1, n0};
     const double* corner[6] = {a, b, c, a, c, d};

@@ -12,13 +12,15 @@
 namespace amosclimb {
 namespace {
 
-constexpr int kMaxSize = 8192;       // [px]
+constexpr int kMaxSize = 8192;        // [px]
 constexpr double kGroundHalf = 12.0;  // ground drawn this far around the focus [m]
 constexpr double kGroundTile = 0.25;  // checker tile [m]
 constexpr float kAmbient = 0.35f;     // light everywhere, fraction of the colour
 constexpr float kDiffuse = 0.65f;     // sun at normal incidence; sums to 1, never clips
 
-std::string size_text(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
+std::string size_text(int w, int h) {
+  return std::to_string(w) + "x" + std::to_string(h);
+}
 
 void check_camera(const CameraConfig& c) {
   const auto fail = [](const std::string& m) { throw Error("render: error: " + m); };
@@ -62,7 +64,8 @@ class OsmesaContext {
 // which palette entry a link's name asks for
 Rgb link_colour(const std::string& name, const Palette& p) {
   const auto ends_with = [&](const std::string& tail) {
-    return name.size() >= tail.size() && name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
+    return name.size() >= tail.size() &&
+           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
   };
   if (name == "trunk_rear") return p.trunk_rear;
   if (name == "trunk_front") return p.trunk_front;
@@ -85,7 +88,9 @@ Eigen::Matrix4d pose_matrix(const Pose& pose) {
   return m;
 }
 
-void set_colour(const Rgb& c) { glColor3f(c.r, c.g, c.b); }
+void set_colour(const Rgb& c) {
+  glColor3f(c.r, c.g, c.b);
+}
 
 }  // namespace
 
@@ -138,7 +143,8 @@ void Renderer::Impl::setup_gl() {
 void Renderer::Impl::draw_ground(const Vec3& focus) {
   const double period = 2.0 * kGroundTile;
   glPushMatrix();
-  glTranslated(std::floor(focus.x() / period) * period, std::floor(focus.y() / period) * period, 0.0);
+  glTranslated(std::floor(focus.x() / period) * period, std::floor(focus.y() / period) * period,
+               0.0);
   glEnableClientState(GL_COLOR_ARRAY);
   glColorPointer(3, GL_FLOAT, 0, ground.colours.data());
   draw_mesh(ground);
@@ -247,7 +253,8 @@ Renderer::Renderer(const RobotModel& model, const CameraConfig& camera, const Pa
 
 Renderer::~Renderer() = default;
 
-Image Renderer::render(const std::vector<GeomView>& geoms, const Vec3& focus, const std::string& overlay_text) {
+Image Renderer::render(const std::vector<GeomView>& geoms, const Vec3& focus,
+                       const std::string& overlay_text) {
   Impl& s = *impl_;
   s.context.make_current();
   const Rgb& sky = s.palette.sky;
@@ -276,7 +283,11 @@ Image Renderer::render(const std::vector<GeomView>& geoms, const Vec3& focus, co
   return img;
 }
 
-const CameraConfig& Renderer::camera() const { return impl_->camera; }
-const Palette& Renderer::palette() const { return impl_->palette; }
+const CameraConfig& Renderer::camera() const {
+  return impl_->camera;
+}
+const Palette& Renderer::palette() const {
+  return impl_->palette;
+}
 
 }  // namespace amosclimb

@@ -56,8 +56,9 @@ bool encode(png_structp png, png_infop info, std::FILE* f, const Image& image, p
   png_init_io(png, f);
   png_set_compression_level(png, 1);
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width), static_cast<png_uint_32>(image.height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
+               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
   png_write_info(png, info);
   png_write_image(png, rows);
   png_write_end(png, nullptr);
@@ -89,8 +90,9 @@ bool decode_pixels(png_structp png, png_bytep* rows) {
 void check_image(const Image& image, const std::string& path) {
   const size_t want = static_cast<size_t>(image.width) * image.height * 3;
   if (image.width <= 0 || image.height <= 0 || image.rgb.size() != want) {
-    throw Error(path + ": error: image of " + std::to_string(image.width) + "x" + std::to_string(image.height) +
-                " px has " + std::to_string(image.rgb.size()) + " bytes, expected " + std::to_string(want));
+    throw Error(path + ": error: image of " + std::to_string(image.width) + "x" +
+                std::to_string(image.height) + " px has " + std::to_string(image.rgb.size()) +
+                " bytes, expected " + std::to_string(want));
   }
 }
 

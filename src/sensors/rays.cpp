@@ -18,12 +18,14 @@ std::vector<Vec3> ray_directions(const Pose& frame, const Sensor& sensor) {
   std::vector<Vec3> dirs;
   dirs.reserve(static_cast<size_t>(sensor.horizontal_samples * sensor.vertical_samples));
   for (int v = 0; v < sensor.vertical_samples; ++v) {
-    const double pitch = grid_angle(v, sensor.vertical_samples, sensor.vertical_min, sensor.vertical_max);
+    const double pitch =
+        grid_angle(v, sensor.vertical_samples, sensor.vertical_min, sensor.vertical_max);
     for (int h = 0; h < sensor.horizontal_samples; ++h) {
       const double yaw =
           grid_angle(h, sensor.horizontal_samples, sensor.horizontal_min, sensor.horizontal_max);
       // positive vertical angle looks up
-      const Vec3 local(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw), std::sin(pitch));
+      const Vec3 local(std::cos(pitch) * std::cos(yaw), std::cos(pitch) * std::sin(yaw),
+                       std::sin(pitch));
       dirs.push_back(frame.rotation * local);
     }
   }

@@ -11,8 +11,9 @@ const Sensor* find_sensor(const RobotModel& model, const std::string& name, Sens
   for (const auto& s : model.sensors) {
     if (s.name == name && s.type == type) return &s;
   }
-  throw Error(located(model.source, 0, "the model lacks the " + std::string(to_string(type)) +
-                                           " sensor '" + name + "'"));
+  throw Error(
+      located(model.source, 0,
+              "the model lacks the " + std::string(to_string(type)) + " sensor '" + name + "'"));
 }
 
 }  // namespace
@@ -51,7 +52,8 @@ SensorFrame SensorSuite::read(const World& world) {
     f.fc[leg] = foot_contact_signal(f.foot_force[leg], config_.contact_threshold_n);
     f.ir[leg] = add_noise(infrared_reading(world, *ir_[leg]), a, 0, 1, rng_);
   }
-  for (int k = 0; k < 2; ++k) f.us[k] = add_noise(ultrasonic_reading(world, *us_[k]), a, 0, 1, rng_);
+  for (int k = 0; k < 2; ++k)
+    f.us[k] = add_noise(ultrasonic_reading(world, *us_[k]), a, 0, 1, rng_);
   return f;
 }
 

@@ -14,7 +14,7 @@
 namespace amosclimb {
 namespace {
 
-constexpr int kMaxFeedback = 512;  // foot contact points with force feedback per step
+constexpr int kMaxFeedback = 512;      // foot contact points with force feedback per step
 constexpr double kStopMargin = 0.035;  // servo targets stay 2 deg inside the joint range [rad]
 
 void init_ode_once() {
@@ -22,7 +22,9 @@ void init_ode_once() {
   std::call_once(flag, [] { dInitODE2(0); });
 }
 
-Vec3 to_vec(const dReal* v) { return Vec3(v[0], v[1], v[2]); }
+Vec3 to_vec(const dReal* v) {
+  return Vec3(v[0], v[1], v[2]);
+}
 
 Quat body_quat(dBodyID b) {
   const dReal* q = dBodyGetQuaternion(b);
@@ -60,8 +62,8 @@ struct World::Impl {
   std::vector<Vec3> com_offsets;  // link com in the link frame
   std::vector<dJointID> hinges;
   std::vector<dJointFeedback> hinge_feedback;
-  std::vector<Vec3> hinge_lever;   // anchor minus child com, before the step
-  std::vector<Vec3> hinge_axis;    // world axis before the step
+  std::vector<Vec3> hinge_lever;     // anchor minus child com, before the step
+  std::vector<Vec3> hinge_axis;      // world axis before the step
   std::vector<double> hinge_torque;  // measured axial torque of the last step
   std::vector<dGeomID> robot_geoms;
   std::vector<GeomTag> robot_tags;
@@ -74,7 +76,8 @@ struct World::Impl {
   std::vector<unsigned> contact_flags;
   double time = 0.0;
 
-  Impl(const RobotModel& m, const WorldConfig& c, const ServoConfig& s) : model(m), config(c), servo(s) {}
+  Impl(const RobotModel& m, const WorldConfig& c, const ServoConfig& s)
+      : model(m), config(c), servo(s) {}
 
   ~Impl() {
     for (auto g : robot_geoms) dGeomDestroy(g);
@@ -123,9 +126,12 @@ struct World::Impl {
 
   dGeomID make_geom(const Shape& s) {
     switch (s.type) {
-      case ShapeType::kBox: return dCreateBox(robot_space, s.size.x(), s.size.y(), s.size.z());
-      case ShapeType::kCapsule: return dCreateCapsule(robot_space, s.radius, s.length);
-      case ShapeType::kSphere: return dCreateSphere(robot_space, s.radius);
+      case ShapeType::kBox:
+        return dCreateBox(robot_space, s.size.x(), s.size.y(), s.size.z());
+      case ShapeType::kCapsule:
+        return dCreateCapsule(robot_space, s.radius, s.length);
+      case ShapeType::kSphere:
+        return dCreateSphere(robot_space, s.radius);
     }
     return nullptr;
   }
@@ -158,7 +164,8 @@ struct World::Impl {
       com_offsets.push_back(l.com);
       set_body_pose(static_cast<int>(i), zero[i]);
       shape_force[i].assign(l.shapes.size(), 0.0);
-      for (size_t k = 0; k < l.shapes.size(); ++k) add_shape(static_cast<int>(i), static_cast<int>(k));
+      for (size_t k = 0; k < l.shapes.size(); ++k)
+        add_shape(static_cast<int>(i), static_cast<int>(k));
     }
   }
 
@@ -217,12 +224,14 @@ struct World::Impl {
     const GeomTag* env = ta->link >= 0 ? tb : ta;
     const bool robot_is_1 = ta->link >= 0;
     dContactGeom points[8];
-    const int n = dCollide(a, b, std::min(config.contact.max_points, 8), points, sizeof(dContactGeom));
+    const int n =
+        dCollide(a, b, std::min(config.contact.max_points, 8), points, sizeof(dContactGeom));
     if (n == 0) return;
     contact_flags[robot->link] |= env->ground ? kTouchGround : kTouchObstacle;
     // feet are rubber spheres; every other robot shape is a smooth shell
     const bool foot = model.links[robot->link].shapes[robot->shape].type == ShapeType::kSphere;
-    const double surface = env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
+    const double surface =
+        env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
     const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
     const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
     const bool senses = foot;
@@ -252,7 +261,8 @@ struct World::Impl {
       const double angle = dJointGetHingeAngle(hinges[j]);
       const double v = servo_velocity(targets[j], angle, servo.gain, jt.velocity, config.dt);
       dJointSetHingeParam(hinges[j], dParamVel, v);
-      dJointSetHingeParam(hinges[j], dParamFMax, servo_torque_limit(targets[j] - angle, servo, jt.effort));
+      dJointSetHingeParam(hinges[j], dParamFMax,
+                          servo_torque_limit(targets[j] - angle, servo, jt.effort));
     }
   }
 
@@ -312,7 +322,8 @@ World::World(const RobotModel& model, const WorldConfig& config, const ServoConf
   impl_->create_joints();
   impl_->place_robot(base, angles);
   impl_->targets.assign(model.joints.size(), 0.0);
-  for (size_t j = 0; j < angles.size() && j < model.joints.size(); ++j) impl_->targets[j] = angles[j];
+  for (size_t j = 0; j < angles.size() && j < model.joints.size(); ++j)
+    impl_->targets[j] = angles[j];
 }
 
 World::~World() = default;
@@ -336,8 +347,8 @@ StepStatus World::step() {
   w.feedback_count = 0;
   std::fill(w.contact_flags.begin(), w.contact_flags.end(), 0u);
   const auto t0 = clock::now();
-  dSpaceCollide2(reinterpret_cast<dGeomID>(w.robot_space), reinterpret_cast<dGeomID>(w.env_space), &w,
-                 &Impl::near_callback);
+  dSpaceCollide2(reinterpret_cast<dGeomID>(w.robot_space), reinterpret_cast<dGeomID>(w.env_space),
+                 &w, &Impl::near_callback);
   const auto t1 = clock::now();
   w.apply_servos();
   w.remember_geometry();
@@ -357,17 +368,35 @@ StepStatus World::step() {
   return w.finite_state() ? StepStatus::kOk : StepStatus::kNumericalFailure;
 }
 
-double World::time() const { return impl_->time; }
-double World::collision_seconds() const { return impl_->collision_s; }
-double World::solver_seconds() const { return impl_->solver_s; }
-const RobotModel& World::model() const { return impl_->model; }
-const WorldConfig& World::config() const { return impl_->config; }
-const std::vector<BoxObstacle>& World::obstacles() const { return impl_->obstacles; }
+double World::time() const {
+  return impl_->time;
+}
+double World::collision_seconds() const {
+  return impl_->collision_s;
+}
+double World::solver_seconds() const {
+  return impl_->solver_s;
+}
+const RobotModel& World::model() const {
+  return impl_->model;
+}
+const WorldConfig& World::config() const {
+  return impl_->config;
+}
+const std::vector<BoxObstacle>& World::obstacles() const {
+  return impl_->obstacles;
+}
 
-double World::joint_angle(int joint) const { return dJointGetHingeAngle(impl_->hinges[joint]); }
-double World::joint_rate(int joint) const { return dJointGetHingeAngleRate(impl_->hinges[joint]); }
+double World::joint_angle(int joint) const {
+  return dJointGetHingeAngle(impl_->hinges[joint]);
+}
+double World::joint_rate(int joint) const {
+  return dJointGetHingeAngleRate(impl_->hinges[joint]);
+}
 
-double World::joint_torque(int joint) const { return impl_->hinge_torque[joint]; }
+double World::joint_torque(int joint) const {
+  return impl_->hinge_torque[joint];
+}
 
 Pose World::link_pose(int link) const {
   const dBodyID b = impl_->bodies[link];
@@ -377,8 +406,12 @@ Pose World::link_pose(int link) const {
   return p;
 }
 
-Vec3 World::link_com(int link) const { return to_vec(dBodyGetPosition(impl_->bodies[link])); }
-Vec3 World::link_velocity(int link) const { return to_vec(dBodyGetLinearVel(impl_->bodies[link])); }
+Vec3 World::link_com(int link) const {
+  return to_vec(dBodyGetPosition(impl_->bodies[link]));
+}
+Vec3 World::link_velocity(int link) const {
+  return to_vec(dBodyGetLinearVel(impl_->bodies[link]));
+}
 
 Vec3 World::robot_com() const {
   Vec3 sum = Vec3::Zero();
@@ -399,7 +432,9 @@ double World::shape_normal_force(int link, const std::string& shape) const {
   return 0.0;
 }
 
-unsigned World::link_contacts(int link) const { return impl_->contact_flags[link]; }
+unsigned World::link_contacts(int link) const {
+  return impl_->contact_flags[link];
+}
 
 double World::sphere_clearance(int link) const {
   double lowest = std::numeric_limits<double>::infinity();

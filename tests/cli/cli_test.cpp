@@ -23,8 +23,8 @@ TEST(CliModel, JsonHasTheSummaryKeys) {
   EXPECT_NEAR(number_after(r.out, "total_mass_kg"), 4.2, 0.042);
   EXPECT_EQ(number_after(r.out, "actuated_joints"), 19);
   EXPECT_NEAR(number_after(r.out, "leg_length_m"), 0.175, 0.005);
-  for (const char* key : {"\"joints\"", "\"sensors\"", "\"effort\": 2.9", "\"velocity\"", "\"lower\"",
-                          "\"parent\": \"trunk_front\"", "\"type\": \"ultrasonic\""}) {
+  for (const char* key : {"\"joints\"", "\"sensors\"", "\"effort\": 2.9", "\"velocity\"",
+                          "\"lower\"", "\"parent\": \"trunk_front\"", "\"type\": \"ultrasonic\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
 }
@@ -61,7 +61,8 @@ std::string scenario_with(const std::string& name, const std::string& body) {
 const std::string kUrdfLine = "robot:\n  urdf: " + test::amos2_urdf() + "\n";
 
 TEST(CliRun, UnknownKeyNamesFileLineAndKey) {
-  const auto path = scenario_with("unknown", "duration: 1\nworld:\n  obstacle_hieght: 3\n" + kUrdfLine);
+  const auto path =
+      scenario_with("unknown", "duration: 1\nworld:\n  obstacle_hieght: 3\n" + kUrdfLine);
   const auto r = run_cli("run " + path);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, path + ":3:3: error: unknown key 'world.obstacle_hieght'\n");
@@ -75,10 +76,12 @@ TEST(CliRun, WrongTypeNamesTheKey) {
 }
 
 TEST(CliRun, SetIsCheckedLikeTheFile) {
-  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dtt=0.001");
+  const auto r =
+      run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dtt=0.001");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown key 'world.dtt'"), std::string::npos) << r.err;
-  const auto bad = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dt=-1");
+  const auto bad =
+      run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dt=-1");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("'world.dt' must be positive"), std::string::npos) << bad.err;
 }
@@ -90,13 +93,14 @@ TEST(CliRun, MissingScenarioAndMissingUrdf) {
   const auto path = scenario_with("nourdf", "duration: 1\nrobot:\n  urdf: missing.urdf\n");
   const auto u = run_cli("run " + path);
   EXPECT_EQ(u.exit_code, 2);
-  EXPECT_NE(u.err.find("missing.urdf: error: cannot open the URDF file"), std::string::npos) << u.err;
+  EXPECT_NE(u.err.find("missing.urdf: error: cannot open the URDF file"), std::string::npos)
+      << u.err;
 }
 
 TEST(CliRun, TraceIsNotWrittenOnASetupError) {
   const std::string dir = test::temp_dir("cli_trace");
-  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set duration=-1 --trace " +
-                         dir + "/t.csv");
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                         " --set duration=-1 --trace " + dir + "/t.csv");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir + "/t.csv"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/t.csv.tmp"));
@@ -107,8 +111,8 @@ TEST(CliRun, JsonHasTheResultKeys) {
   const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
                          " --set duration=1 --json --trace " + dir + "/t.csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"\"outcome\": \"completed\"", "\"sim_time_s\"", "\"wall_time_s\"", "\"real_time_factor\"",
-                          "\"max_torque_ratio\"", "\"trunk_height_m\""}) {
+  for (const char* key : {"\"outcome\": \"completed\"", "\"sim_time_s\"", "\"wall_time_s\"",
+                          "\"real_time_factor\"", "\"max_torque_ratio\"", "\"trunk_height_m\""}) {
     EXPECT_NE(r.out.find(key), std::string::npos) << key;
   }
   const std::string trace = test::read_file(dir + "/t.csv");

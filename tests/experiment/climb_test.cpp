@@ -69,8 +69,7 @@ TEST(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
   const auto& t = climb();
   const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double lean = t.first([&](size_t i) { return t.at(i, "sigma_bj") > 0.1; });
-  const double front =
-      t.first([&](size_t i) { return on_top(t, i, "L1") && on_top(t, i, "R1"); });
+  const double front = t.first([&](size_t i) { return on_top(t, i, "L1") && on_top(t, i, "R1"); });
   ASSERT_GT(us, 0);
   ASSERT_GT(lean, 0);
   ASSERT_GT(front, 0);
@@ -82,7 +81,8 @@ TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
   const auto& t = climb();
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") || on_top(t, i, "R1"); });
   double max_before = -90;
-  for (size_t i = 0; i < t.row_at(front); ++i) max_before = std::max(max_before, t.at(i, "body_angle_deg"));
+  for (size_t i = 0; i < t.row_at(front); ++i)
+    max_before = std::max(max_before, t.at(i, "body_angle_deg"));
   EXPECT_GT(max_before, 3.0);  // rearing: the nose rises (flat walking stays within 1 deg)
 }
 
@@ -114,7 +114,8 @@ TEST(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
   const auto& t = climb();
   const double middle = t.first([&](size_t i) { return on_top(t, i, "L2") || on_top(t, i, "R2"); });
   ASSERT_GT(middle, 0);
-  const double flexion = t.first([&](size_t i) { return t.at(i, "sigma_bj") < -0.05; }, t.row_at(middle));
+  const double flexion =
+      t.first([&](size_t i) { return t.at(i, "sigma_bj") < -0.05; }, t.row_at(middle));
   EXPECT_GT(flexion, middle);
   EXPECT_LT(std::abs(t.at(t.rows.size() - 1, "sigma_bj")), 0.15);
 }

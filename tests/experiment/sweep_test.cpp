@@ -24,47 +24,56 @@ namespace fs = std::filesystem;
 // four short trials: two heights, two trials each, three simulated seconds per trial
 std::string small_experiment(const std::string& extra_set = "") {
   return "name: small\n"
-         "scenario: " + test::source_path("scenarios/step_13cm.yaml") + "\n"
+         "scenario: " +
+         test::source_path("scenarios/step_13cm.yaml") +
+         "\n"
          "heights: [0.09, 0.13]\n"
          "trials: 2\n"
          "seed: 7\n"
          "randomize:\n"
          "  start_distance_m: 0.02\n"
          "  cpg_phase: true\n"
-         "set: [\"duration=3\"" + extra_set + "]\n";
+         "set: [\"duration=3\"" +
+         extra_set + "]\n";
 }
 
 std::vector<std::string> trial_files(const std::string& dir) {
   std::vector<std::string> names;
   if (!fs::is_directory(dir + "/trials")) return names;
-  for (const auto& e : fs::directory_iterator(dir + "/trials")) names.push_back(e.path().filename().string());
+  for (const auto& e : fs::directory_iterator(dir + "/trials"))
+    names.push_back(e.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
 }
 
-int count_lines(const std::string& text) { return static_cast<int>(std::count(text.begin(), text.end(), '\n')); }
+int count_lines(const std::string& text) {
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
 
 class SweepTest : public ::testing::Test {
  protected:
   void SetUp() override {
     // a test run inside a scheduler job must not pick up that job's array index
     for (const char* v : {"SLURM_ARRAY_TASK_ID", "SLURM_ARRAY_TASK_COUNT", "SLURM_ARRAY_TASK_MIN",
-                          "SLURM_ARRAY_TASK_MAX", "JOB_COMPLETION_INDEX", "AWS_BATCH_JOB_ARRAY_INDEX",
-                          "AWS_BATCH_JOB_ARRAY_SIZE"}) {
+                          "SLURM_ARRAY_TASK_MAX", "JOB_COMPLETION_INDEX",
+                          "AWS_BATCH_JOB_ARRAY_INDEX", "AWS_BATCH_JOB_ARRAY_SIZE"}) {
       ::unsetenv(v);
     }
-    dir_ = test::temp_dir(std::string("sweep_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = test::temp_dir(std::string("sweep_") +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
 
   std::string path(const std::string& name) const { return dir_ + "/" + name; }
 
-  std::string write_experiment(const std::string& text, const std::string& name = "small.yaml") const {
+  std::string write_experiment(const std::string& text,
+                               const std::string& name = "small.yaml") const {
     test::write_file(path(name), text);
     return path(name);
   }
 
   // runs the sweep and expects it to succeed; returns its summary.json
-  std::string sweep(const std::string& experiment, const std::string& out, const std::string& args = "") const {
+  std::string sweep(const std::string& experiment, const std::string& out,
+                    const std::string& args = "") const {
     const auto r = test::run_cli("sweep " + experiment + " --out " + out + " --quiet " + args);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return test::read_file(out + "/summary.json");
@@ -90,12 +99,16 @@ TEST_F(SweepTest, MergedShardsEqualTheUnshardedSummaryByteForByte) {
   const std::string whole = sweep(e, path("whole"), "--jobs 2");
   sweep(e, path("shard0"), "--jobs 2 --shard 0/2");
   sweep(e, path("shard1"), "--jobs 2 --shard 1/2");
-  EXPECT_EQ(trial_files(path("shard0")), (std::vector<std::string>{"h0.090_t000.json", "h0.130_t000.json"}));
-  EXPECT_EQ(trial_files(path("shard1")), (std::vector<std::string>{"h0.090_t001.json", "h0.130_t001.json"}));
-  const auto m = test::run_cli("merge " + path("shard0") + " " + path("shard1") + " --out " + path("merged"));
+  EXPECT_EQ(trial_files(path("shard0")),
+            (std::vector<std::string>{"h0.090_t000.json", "h0.130_t000.json"}));
+  EXPECT_EQ(trial_files(path("shard1")),
+            (std::vector<std::string>{"h0.090_t001.json", "h0.130_t001.json"}));
+  const auto m =
+      test::run_cli("merge " + path("shard0") + " " + path("shard1") + " --out " + path("merged"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_EQ(test::read_file(path("merged/summary.json")), whole);
-  EXPECT_EQ(test::read_file(path("merged/summary.csv")), test::read_file(path("whole/summary.csv")));
+  EXPECT_EQ(test::read_file(path("merged/summary.csv")),
+            test::read_file(path("whole/summary.csv")));
 }
 
 // an experiment whose name differs from its file name keeps that name through a merge
@@ -106,7 +119,8 @@ TEST_F(SweepTest, MergeKeepsTheExperimentName) {
   const std::string whole = sweep(e, path("whole"), "--jobs 2");
   sweep(e, path("shard0"), "--jobs 2 --shard 0/2");
   sweep(e, path("shard1"), "--jobs 2 --shard 1/2");
-  const auto m = test::run_cli("merge " + path("shard0") + " " + path("shard1") + " --out " + path("merged"));
+  const auto m =
+      test::run_cli("merge " + path("shard0") + " " + path("shard1") + " --out " + path("merged"));
   ASSERT_EQ(m.exit_code, 0) << m.err;
   EXPECT_NE(whole.find("\"experiment\": \"renamed\""), std::string::npos) << whole;
   EXPECT_EQ(test::read_file(path("merged/summary.json")), whole);
@@ -117,9 +131,10 @@ pid_t start_sweep_in_background(const std::string& experiment, const std::string
   const pid_t pid = fork();
   if (pid == 0) {
     ::setpgid(0, 0);
-    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) _exit(127);
-    ::execl(AMOSCLIMB_BINARY, "amosclimb", "sweep", experiment.c_str(), "--out", out.c_str(), "--jobs", "1",
-            "--quiet", static_cast<char*>(nullptr));
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
+      _exit(127);
+    ::execl(AMOSCLIMB_BINARY, "amosclimb", "sweep", experiment.c_str(), "--out", out.c_str(),
+            "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
   ::setpgid(pid, pid);  // also from the parent, so the group exists before any kill
@@ -166,9 +181,10 @@ TEST_F(SweepTest, ResumeAfterSigkillGivesTheUninterruptedSummary) {
 // --- replay -----------------------------------------------------------------------------------
 
 TEST_F(SweepTest, ReplayOfARecordedTrialReproducesItsFinalPose) {
-  const std::string e = write_experiment(
-      "scenario: " + test::source_path("scenarios/step_13cm.yaml") +
-      "\nheights: [0.11]\ntrials: 1\nseed: 3\nrandomize: {yaw_deg: 2.0, cpg_phase: true}\nset: [\"duration=3\"]\n");
+  const std::string e =
+      write_experiment("scenario: " + test::source_path("scenarios/step_13cm.yaml") +
+                       "\nheights: [0.11]\ntrials: 1\nseed: 3\nrandomize: {yaw_deg: 2.0, "
+                       "cpg_phase: true}\nset: [\"duration=3\"]\n");
   // swept from inside its folder with a relative path; replayed from elsewhere
   const fs::path cwd = fs::current_path();
   fs::current_path(dir_);
@@ -240,7 +256,8 @@ TEST_F(SweepInputTest, ZeroTrialsAreRefusedWithTheirLine) {
 }
 
 TEST_F(SweepInputTest, MissingScenarioFileIsRefused) {
-  const std::string e = experiment_with(test::source_path("scenarios/step_13cm.yaml"), "no_such_scenario.yaml");
+  const std::string e =
+      experiment_with(test::source_path("scenarios/step_13cm.yaml"), "no_such_scenario.yaml");
   const std::string err = refused(e, path("out"));
   EXPECT_EQ(err.rfind(e + ":", 0), 0u) << err;
   EXPECT_NE(err.find("no_such_scenario.yaml' does not exist"), std::string::npos) << err;
@@ -250,7 +267,8 @@ TEST_F(SweepInputTest, ScenarioWithAMissingUrdfIsRefused) {
   std::string scenario = test::read_file(test::source_path("scenarios/step_13cm.yaml"));
   scenario.replace(scenario.find("../models/amos2/amos2.urdf"), 26, "no_such_robot.urdf");
   test::write_file(path("scenario.yaml"), scenario);
-  const std::string e = experiment_with(test::source_path("scenarios/step_13cm.yaml"), path("scenario.yaml"));
+  const std::string e =
+      experiment_with(test::source_path("scenarios/step_13cm.yaml"), path("scenario.yaml"));
   const std::string err = refused(e, path("out"));
   EXPECT_NE(err.find(path("no_such_robot.urdf")), std::string::npos) << err;
 }
@@ -275,7 +293,8 @@ TEST_F(SweepTest, NumericalBlowUpIsRecordedAndTheSweepFinishes) {
   ASSERT_EQ(files.size(), 4u);
   for (const auto& f : files) {
     const std::string record = test::read_file(path("out/trials/" + f));
-    EXPECT_NE(record.find("\"outcome\": \"numerical_failure\""), std::string::npos) << f << ": " << record;
+    EXPECT_NE(record.find("\"outcome\": \"numerical_failure\""), std::string::npos)
+        << f << ": " << record;
   }
   const std::string summary = test::read_file(path("out/summary.json"));
   EXPECT_NE(summary.find("\"numerical_failure\": 2"), std::string::npos) << summary;
@@ -287,16 +306,19 @@ class CheckTest : public SweepTest {
  protected:
   std::string summary(int successes, int trials) const {
     const std::string file = path("summary_" + std::to_string(successes) + ".json");
-    test::write_file(file, "{\n  \"experiment\": \"hand\",\n  \"config_hash\": \"0\",\n  \"heights\": [\n"
-                           "    {\"height_m\": 0.13, \"trials\": " + std::to_string(trials) +
-                           ", \"successes\": " + std::to_string(successes) +
-                           ", \"rate\": 0.5, \"wilson95\": [0.0, 1.0], \"outcomes\": {}, \"paper_rate\": 1.0}\n"
-                           "  ]\n}\n");
+    test::write_file(
+        file,
+        "{\n  \"experiment\": \"hand\",\n  \"config_hash\": \"0\",\n  \"heights\": [\n"
+        "    {\"height_m\": 0.13, \"trials\": " +
+            std::to_string(trials) + ", \"successes\": " + std::to_string(successes) +
+            ", \"rate\": 0.5, \"wilson95\": [0.0, 1.0], \"outcomes\": {}, \"paper_rate\": 1.0}\n"
+            "  ]\n}\n");
     return file;
   }
 
   std::string baseline() const {
-    test::write_file(path("baseline.yaml"), "level: 0.05\nheights:\n  - {height_m: 0.13, rate: 0.95}\n");
+    test::write_file(path("baseline.yaml"),
+                     "level: 0.05\nheights:\n  - {height_m: 0.13, rate: 0.95}\n");
     return path("baseline.yaml");
   }
 };
@@ -328,10 +350,12 @@ TEST_F(SweepTest, SlurmArrayTaskRunsOnlyItsShare) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("ran 2 trials (shard 1/2)"), std::string::npos) << r.err;
   // trial indices 1 and 3: the second trial of each height
-  EXPECT_EQ(trial_files(path("task_1")), (std::vector<std::string>{"h0.090_t001.json", "h0.130_t001.json"}));
+  EXPECT_EQ(trial_files(path("task_1")),
+            (std::vector<std::string>{"h0.090_t001.json", "h0.130_t001.json"}));
   for (const auto& f : trial_files(path("task_1"))) {
     const std::string record = test::read_file(path("task_1/trials/" + f));
-    EXPECT_TRUE(record.find("\"index\": 1,") != std::string::npos || record.find("\"index\": 3,") != std::string::npos)
+    EXPECT_TRUE(record.find("\"index\": 1,") != std::string::npos ||
+                record.find("\"index\": 3,") != std::string::npos)
         << record;
   }
 }

@@ -40,7 +40,9 @@ TrialResult run_traced(const Scenario& s, Trace& trace, std::uint64_t seed = 1) 
   trace.names = trace_columns(s);
   TrialHooks hooks;
   hooks.want_signals = true;
-  hooks.on_control = [&](const World&, const std::vector<double>& row) { trace.rows.push_back(row); };
+  hooks.on_control = [&](const World&, const std::vector<double>& row) {
+    trace.rows.push_back(row);
+  };
   return run_trial(model(), s, seed, hooks);
 }
 
@@ -130,7 +132,8 @@ TEST(Trial, SameSeedGivesTheSameTrajectory) {
 }
 
 TEST(Trial, NumericalBlowUpEndsTheRun) {
-  const TrialResult r = run_trial(model(), scenario("stand", {"world.gravity=[0, 0, -1.0e200]"}), 1);
+  const TrialResult r =
+      run_trial(model(), scenario("stand", {"world.gravity=[0, 0, -1.0e200]"}), 1);
   EXPECT_EQ(r.outcome, Outcome::kNumericalFailure);
   EXPECT_NE(r.message.find("non-finite"), std::string::npos);
   EXPECT_LT(r.sim_time_s, 0.1);

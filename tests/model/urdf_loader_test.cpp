@@ -85,7 +85,8 @@ TEST(UrdfLoader, Amos2DeclaresFourteenSensors) {
 }
 
 TEST(UrdfLoader, CheckUrdfAcceptsAmos2) {
-  if (std::system("command -v check_urdf >/dev/null 2>&1") != 0) GTEST_SKIP() << "check_urdf not installed";
+  if (std::system("command -v check_urdf >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "check_urdf not installed";
   const std::string cmd = "check_urdf " + test::amos2_urdf() + " >/dev/null 2>&1";
   EXPECT_EQ(std::system(cmd.c_str()), 0);
 }

@@ -19,12 +19,15 @@ std::set<std::string> files_in(const std::string& dir) {
   return names;
 }
 
-std::string stand() { return test::source_path("scenarios/stand.yaml"); }
+std::string stand() {
+  return test::source_path("scenarios/stand.yaml");
+}
 
 TEST(CmdRender, WritesOneValidPngPerFrameWithoutADisplay) {
   ::unsetenv("DISPLAY");
   const std::string dir = test::temp_dir("cmd_render_frames");
-  const auto r = test::run_cli("render " + stand() + " --out " + dir + " --fps 10 --duration 1 --size 320x240");
+  const auto r = test::run_cli("render " + stand() + " --out " + dir +
+                               " --fps 10 --duration 1 --size 320x240");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("10 frames"), std::string::npos) << r.out;
   std::set<std::string> want;
@@ -44,23 +47,27 @@ TEST(CmdRender, OldFramesAreReplaced) {
   const auto r = test::run_cli("render " + stand() + " --out " + dir +
                                " --fps 4 --duration 0.5 --size 64x48 --camera chase --no-overlay");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(files_in(dir), (std::set<std::string>{"frame_000000.png", "frame_000001.png", "notes.txt"}));
+  EXPECT_EQ(files_in(dir),
+            (std::set<std::string>{"frame_000000.png", "frame_000001.png", "notes.txt"}));
 }
 
 TEST(CmdRender, BadCameraIsASetupError) {
-  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_cam") + " --camera top");
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_cam") +
+                               " --camera top");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--camera: error: expected side, chase or front, got 'top'\n");
 }
 
 TEST(CmdRender, BadSizeIsASetupError) {
-  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_size") + " --size 640by480");
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_size") +
+                               " --size 640by480");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--size: error: expected WIDTHxHEIGHT in pixels, got '640by480'\n");
 }
 
 TEST(CmdRender, BadFpsIsASetupError) {
-  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_fps") + " --fps 0");
+  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_fps") +
+                               " --fps 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--fps: error: must be in (0, 1000] frames per second\n");
 }
@@ -69,8 +76,9 @@ TEST(CmdRender, VideoWithoutFfmpegSaysHowToGetIt) {
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";
   ::setenv("PATH", "/nonexistent", 1);
-  const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_video") +
-                               " --duration 0.2 --video out.mp4");
+  const auto r =
+      test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_video") +
+                    " --duration 0.2 --video out.mp4");
   ::setenv("PATH", saved.c_str(), 1);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(r.err, "--video: error: ffmpeg is not installed (apt-get install ffmpeg)\n");
@@ -84,14 +92,16 @@ namespace {
 
 TEST(CmdRenderFrom, RendersARecordedSweepTrial) {
   const std::string dir = test::temp_dir("render_from");
-  test::write_file(dir + "/e.yaml", "name: e\nscenario: " + test::source_path("scenarios/stand.yaml") +
-                                        "\nheights: [0.1]\ntrials: 1\nseed: 3\nset: [\"duration=0.5\"]\n");
+  test::write_file(dir + "/e.yaml",
+                   "name: e\nscenario: " + test::source_path("scenarios/stand.yaml") +
+                       "\nheights: [0.1]\ntrials: 1\nseed: 3\nset: [\"duration=0.5\"]\n");
   ASSERT_EQ(test::run_cli("sweep " + dir + "/e.yaml --out " + dir + "/sweep --quiet").exit_code, 0);
   const auto r = test::run_cli("render --from " + dir + "/sweep --trial h0.100_t000 --out " + dir +
                                "/frames --fps 10 --size 64x48");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("5 frames"), std::string::npos) << r.out;
-  const auto bad = test::run_cli("render --from " + dir + "/sweep --trial h9.999_t000 --out " + dir + "/x");
+  const auto bad =
+      test::run_cli("render --from " + dir + "/sweep --trial h9.999_t000 --out " + dir + "/x");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("has no trial 'h9.999_t000'"), std::string::npos) << bad.err;
 }

@@ -27,8 +27,10 @@ Image gradient(int w, int h) {
 // width and height straight from the ihdr chunk
 void header_size(const std::string& bytes, int& w, int& h) {
   const auto be = [&](size_t at) {
-    return (static_cast<unsigned char>(bytes[at]) << 24) | (static_cast<unsigned char>(bytes[at + 1]) << 16) |
-           (static_cast<unsigned char>(bytes[at + 2]) << 8) | static_cast<unsigned char>(bytes[at + 3]);
+    return (static_cast<unsigned char>(bytes[at]) << 24) |
+           (static_cast<unsigned char>(bytes[at + 1]) << 16) |
+           (static_cast<unsigned char>(bytes[at + 2]) << 8) |
+           static_cast<unsigned char>(bytes[at + 3]);
   };
   w = static_cast<int>(be(16));
   h = static_cast<int>(be(20));
@@ -62,7 +64,8 @@ TEST(PngWriter, UnwritablePathIsAnError) {
     write_png(gradient(4, 4), "/nonexistent_dir/x.png");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent_dir/x.png.tmp: error: cannot write", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent_dir/x.png.tmp: error: cannot write", 0), 0u)
+        << e.what();
   }
 }
 
@@ -79,7 +82,8 @@ TEST(PngWriter, ReadingANonPngIsAnError) {
     read_png(dir + "/x.png");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("error: not a readable png"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("error: not a readable png"), std::string::npos)
+        << e.what();
   }
 }
 

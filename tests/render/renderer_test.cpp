@@ -25,11 +25,16 @@ Part classify(const Image& img, int x, int y, const Palette& p) {
     const double cs = c.r + c.g + c.b;
     return std::hypot(px[0] / sum - c.r / cs, px[1] / sum - c.g / cs, px[2] / sum - c.b / cs);
   };
-  const std::pair<const Rgb*, Part> entries[] = {
-      {&p.sky, Part::kSky},          {&p.ground_light, Part::kGround}, {&p.ground_dark, Part::kGround},
-      {&p.obstacle, Part::kObstacle}, {&p.trunk_rear, Part::kRobot},   {&p.trunk_front, Part::kRobot},
-      {&p.coxa, Part::kRobot},        {&p.femur, Part::kRobot},        {&p.tibia, Part::kRobot},
-      {&p.foot, Part::kRobot}};
+  const std::pair<const Rgb*, Part> entries[] = {{&p.sky, Part::kSky},
+                                                 {&p.ground_light, Part::kGround},
+                                                 {&p.ground_dark, Part::kGround},
+                                                 {&p.obstacle, Part::kObstacle},
+                                                 {&p.trunk_rear, Part::kRobot},
+                                                 {&p.trunk_front, Part::kRobot},
+                                                 {&p.coxa, Part::kRobot},
+                                                 {&p.femur, Part::kRobot},
+                                                 {&p.tibia, Part::kRobot},
+                                                 {&p.foot, Part::kRobot}};
   Part best = Part::kDark;
   double best_d = 1e9;
   for (const auto& [colour, part] : entries) {
@@ -46,7 +51,8 @@ int count_part(const Image& img, double cx, double cy, int r, Part part, const P
   int n = 0;
   for (int y = static_cast<int>(cy) - r; y <= static_cast<int>(cy) + r; ++y) {
     for (int x = static_cast<int>(cx) - r; x <= static_cast<int>(cx) + r; ++x) {
-      if (x >= 0 && y >= 0 && x < img.width && y < img.height && classify(img, x, y, p) == part) ++n;
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height && classify(img, x, y, p) == part)
+        ++n;
     }
   }
   return n;
@@ -62,7 +68,8 @@ class RenderScene : public ::testing::Test {
     box_.size = Vec3(0.3, 0.6, 0.15);
     box_.center = Vec3(0.5, 0.0, 0.075);
     const std::vector<double> angles(model_->joints.size(), 0.0);
-    world_ = std::make_unique<World>(*model_, WorldConfig{}, ServoConfig{}, std::vector<BoxObstacle>{box_},
+    world_ = std::make_unique<World>(*model_, WorldConfig{}, ServoConfig{},
+                                     std::vector<BoxObstacle>{box_},
                                      Pose{Vec3(0, 0, 0.2), Quat::Identity()}, angles);
     focus_ = world_->link_pose(model_->link_index("trunk_rear")).position;
   }
@@ -113,7 +120,8 @@ TEST_F(RenderScene, SideViewCutsAWideStepOpen) {
   step.size = Vec3(1.2, 3.0, 0.15);
   step.center = Vec3(1.1, 0.0, 0.075);
   const std::vector<double> angles(model_->joints.size(), 0.0);
-  World world(*model_, WorldConfig{}, ServoConfig{}, {step}, Pose{Vec3(0, 0, 0.2), Quat::Identity()}, angles);
+  World world(*model_, WorldConfig{}, ServoConfig{}, {step},
+              Pose{Vec3(0, 0, 0.2), Quat::Identity()}, angles);
   CameraConfig c = camera(CameraConfig::kSide);
   c.height = 180;
   Renderer r(*model_, c);
@@ -122,11 +130,13 @@ TEST_F(RenderScene, SideViewCutsAWideStepOpen) {
   const double cut_y = focus_.y() - c.side_cut_m;
   double x = 0, y = 0;
   ASSERT_TRUE(render::project_to_pixel(c, view, Vec3(1.0, cut_y, 0.07), x, y));
-  EXPECT_EQ(count_part(img, x, y, 2, Part::kObstacle, r.palette()), 25) << "section at " << x << "," << y;
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kObstacle, r.palette()), 25)
+      << "section at " << x << "," << y;
   // inside the step but nearer than the cut: the ground shows through
   ASSERT_TRUE(render::project_to_pixel(c, view, Vec3(0.8, -0.8, 0.04), x, y));
   ASSERT_TRUE(x > 2 && x < c.width - 3 && y > 2 && y < c.height - 3) << x << "," << y;
-  EXPECT_EQ(count_part(img, x, y, 2, Part::kGround, r.palette()), 25) << "near part at " << x << "," << y;
+  EXPECT_EQ(count_part(img, x, y, 2, Part::kGround, r.palette()), 25)
+      << "near part at " << x << "," << y;
   // uncut, the near face hides that ground
   c.side_cut_m = 0.0;
   Renderer whole(*model_, c);
@@ -190,7 +200,9 @@ TEST_F(RenderScene, OverlayOnlyTouchesTheTopLeft) {
   for (int y = 0; y < plain.height; ++y) {
     for (int x = 0; x < plain.width; ++x) {
       const size_t i = (static_cast<size_t>(y) * plain.width + x) * 3;
-      if (plain.rgb[i] == text.rgb[i] && plain.rgb[i + 1] == text.rgb[i + 1] && plain.rgb[i + 2] == text.rgb[i + 2]) continue;
+      if (plain.rgb[i] == text.rgb[i] && plain.rgb[i + 1] == text.rgb[i + 1] &&
+          plain.rgb[i + 2] == text.rgb[i + 2])
+        continue;
       ++changed;
       if (y > 20 || x > 120) ++outside;
     }

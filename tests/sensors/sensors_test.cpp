@@ -118,7 +118,8 @@ std::vector<SensorFrame> readings(double noise, std::uint64_t seed) {
 
 bool same(const std::vector<SensorFrame>& a, const std::vector<SensorFrame>& b) {
   for (size_t i = 0; i < a.size(); ++i) {
-    if (a[i].us != b[i].us || a[i].ir != b[i].ir || a[i].joint_angle != b[i].joint_angle) return false;
+    if (a[i].us != b[i].us || a[i].ir != b[i].ir || a[i].joint_angle != b[i].joint_angle)
+      return false;
   }
   return true;
 }

@@ -18,7 +18,8 @@ std::vector<double> stance_angles(const RobotModel& model) {
   return a;
 }
 
-std::unique_ptr<World> standing_world(const std::vector<BoxObstacle>& boxes, const WorldConfig& config) {
+std::unique_ptr<World> standing_world(const std::vector<BoxObstacle>& boxes,
+                                      const WorldConfig& config) {
   const RobotModel& m = amos2();
   const auto angles = stance_angles(m);
   // trunk height with the lowest foot just touching
@@ -26,7 +27,8 @@ std::unique_ptr<World> standing_world(const std::vector<BoxObstacle>& boxes, con
   double lowest = 0.0;
   for (size_t i = 0; i < m.links.size(); ++i) {
     for (const auto& s : m.links[i].shapes) {
-      if (s.type == ShapeType::kSphere) lowest = std::min(lowest, poses[i].apply(s.origin.position).z() - s.radius);
+      if (s.type == ShapeType::kSphere)
+        lowest = std::min(lowest, poses[i].apply(s.origin.position).z() - s.radius);
     }
   }
   const Pose base{Vec3(0, 0, -lowest + 0.0005), Quat::Identity()};

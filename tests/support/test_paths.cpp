@@ -13,7 +13,9 @@ std::string source_path(const std::string& relative) {
   return std::string(AMOSCLIMB_SOURCE_DIR) + "/" + relative;
 }
 
-std::string amos2_urdf() { return source_path("models/amos2/amos2.urdf"); }
+std::string amos2_urdf() {
+  return source_path("models/amos2/amos2.urdf");
+}
 
 std::string temp_dir(const std::string& name) {
   const auto dir = std::filesystem::temp_directory_path() / ("amosclimb_test_" + name);
@@ -36,7 +38,8 @@ std::string read_file(const std::string& path) {
 
 CommandResult run_cli(const std::string& args) {
   static int counter = 0;
-  const std::string base = temp_dir("cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string base =
+      temp_dir("cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out = base + "/out.txt", err = base + "/err.txt";
   const std::string cmd = std::string(AMOSCLIMB_BINARY) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());

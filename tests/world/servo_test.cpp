@@ -73,7 +73,8 @@ TEST(ServoInWorld, OverloadedJointGivesWayWithinItsEffortLimit) {
   for (int i = 0; i < 200; ++i) {
     w.step();
     // until it rests on its stop (a stop's force is not the servo's)
-    if (w.joint_angle(0) > m.joints[0].lower + 0.05) max_torque = std::max(max_torque, std::abs(w.joint_torque(0)));
+    if (w.joint_angle(0) > m.joints[0].lower + 0.05)
+      max_torque = std::max(max_torque, std::abs(w.joint_torque(0)));
   }
   EXPECT_LT(w.joint_angle(0), -0.3);  // sagged down (+ is up)
   EXPECT_LE(max_torque, 2.9 * (1 + 1e-9));

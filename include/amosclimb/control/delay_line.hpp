@@ -9,7 +9,8 @@ template <int N>
 class DelayLine {
  public:
   using Sample = std::array<double, N>;
-  DelayLine(int max_delay, const Sample& initial) : buffer_(static_cast<size_t>(max_delay + 1), initial) {}
+  DelayLine(int max_delay, const Sample& initial)
+      : buffer_(static_cast<size_t>(max_delay + 1), initial) {}
   void push(const Sample& s) {
     head_ = (head_ + 1) % buffer_.size();
     buffer_[head_] = s;

@@ -26,11 +26,11 @@ struct ElevatorConfig {
 };
 
 struct LegReflexInputs {
-  double ctr_command = -1.0;  // the cpg's CTr signal for this leg (efference copy)
-  double fc = 1.0;            // +1 no contact, -1 contact
-  double ir = 0.0;            // 0..1
-  bool swing = false;         // the leg is in its swing phase
-  bool swing_started = false; // first step of a swing
+  double ctr_command = -1.0;   // the cpg's CTr signal for this leg (efference copy)
+  double fc = 1.0;             // +1 no contact, -1 contact
+  double ir = 0.0;             // 0..1
+  bool swing = false;          // the leg is in its swing phase
+  bool swing_started = false;  // first step of a swing
 };
 
 struct LegShift {

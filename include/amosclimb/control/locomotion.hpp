@@ -6,8 +6,8 @@
 #include "amosclimb/control/cpg.hpp"
 #include "amosclimb/control/delay_line.hpp"
 #include "amosclimb/control/psn.hpp"
-#include "amosclimb/control/vrn.hpp"
 #include "amosclimb/control/signals.hpp"
+#include "amosclimb/control/vrn.hpp"
 
 namespace amosclimb {
 
@@ -15,11 +15,11 @@ enum class Gait { kWave, kTetrapod, kTripod };
 
 struct LocomotionConfig {
   Gait gait = Gait::kWave;
-  CpgConfig cpg;             // mi and pp threshold (set from the gait unless given)
-  int delay_steps = 16;      // t_d between successive legs [control steps] (0.8 s at 20 Hz)
-  double steer_left = 1.0;   // vrn inputs: +1 forward, -1 backward per side
+  CpgConfig cpg;            // mi and pp threshold (set from the gait unless given)
+  int delay_steps = 16;     // t_d between successive legs [control steps] (0.8 s at 20 Hz)
+  double steer_left = 1.0;  // vrn inputs: +1 forward, -1 backward per side
   double steer_right = 1.0;
-  double phase_switch = 0.0; // psn switch input
+  double phase_switch = 0.0;   // psn switch input
   double initial_phase = 0.0;  // cpg phase at start [rad]
 };
 

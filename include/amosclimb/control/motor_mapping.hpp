@@ -13,12 +13,12 @@ struct JointMap {
 };
 
 struct MotorMappingConfig {
-  JointMap tc_front{25.0, 25.0};    // 0 .. 50 deg
-  JointMap tc_middle{-5.0, 25.0};   // -30 .. 20 deg
-  JointMap tc_hind{-35.0, 25.0};    // -60 .. -10 deg
-  JointMap ctr{45.0, 15.0};         // stance 30 .. swing 60 deg (+ up)
-  JointMap fti{-110.0, 5.0};        // stance -115 .. swing -105 deg (+ up)
-  JointMap bj{0.0, 45.0};           // sigma_bj -1 .. 1 -> -45 .. 45 deg (+ up)
+  JointMap tc_front{25.0, 25.0};   // 0 .. 50 deg
+  JointMap tc_middle{-5.0, 25.0};  // -30 .. 20 deg
+  JointMap tc_hind{-35.0, 25.0};   // -60 .. -10 deg
+  JointMap ctr{45.0, 15.0};        // stance 30 .. swing 60 deg (+ up)
+  JointMap fti{-110.0, 5.0};       // stance -115 .. swing -105 deg (+ up)
+  JointMap bj{0.0, 45.0};          // sigma_bj -1 .. 1 -> -45 .. 45 deg (+ up)
 };
 
 struct PreMotor {

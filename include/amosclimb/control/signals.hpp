@@ -13,19 +13,21 @@ constexpr int kBackbone = 18;  // index of BJ in the controller's joint order
 enum Leg { kR1 = 0, kR2, kR3, kL1, kL2, kL3 };
 enum LegJoint { kTC = 0, kCTr = 1, kFTi = 2 };
 
-constexpr int joint_id(int leg, LegJoint j) { return leg * 3 + j; }
+constexpr int joint_id(int leg, LegJoint j) {
+  return leg * 3 + j;
+}
 const char* leg_name(int leg);
 // "R1_TC" ... "L3_FTi", "BJ": the urdf joint names in controller order
 std::string joint_name(int id);
 
 // all sensor signals of one control step, in the paper's Fig. 5 conventions
 struct SensorFrame {
-  double time = 0.0;                       // [s]
+  double time = 0.0;                          // [s]
   std::array<double, kJoints> joint_angle{};  // [rad]
-  std::array<double, kLegs> fc{};          // +1 no contact, -1 contact
-  std::array<double, kLegs> foot_force{};  // normal force [N]
-  std::array<double, kLegs> ir{};          // 0 nothing in range .. 1 touching
-  std::array<double, 2> us{};              // left, right: 0 nothing .. 1 near
+  std::array<double, kLegs> fc{};             // +1 no contact, -1 contact
+  std::array<double, kLegs> foot_force{};     // normal force [N]
+  std::array<double, kLegs> ir{};             // 0 nothing in range .. 1 touching
+  std::array<double, 2> us{};                 // left, right: 0 nothing .. 1 near
 };
 
 struct MotorCommand {

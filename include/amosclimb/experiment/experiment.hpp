@@ -13,27 +13,27 @@ struct Randomization {
   double start_distance_m = 0.0;  // shifts the start along x
   double lateral_offset_m = 0.0;  // shifts the start along y
   double yaw_deg = 0.0;
-  bool cpg_phase = false;         // uniform initial cpg phase in [0, 360) deg
-  double sensor_noise = 0.0;      // noise amplitude on every sensor channel (fixed)
+  bool cpg_phase = false;     // uniform initial cpg phase in [0, 360) deg
+  double sensor_noise = 0.0;  // noise amplitude on every sensor channel (fixed)
 };
 
 struct Experiment {
   std::string source;
   std::string name;
-  std::string scenario;           // resolved path
-  std::vector<double> heights;    // [m]
-  int trials = 20;                // per height
+  std::string scenario;         // resolved path
+  std::vector<double> heights;  // [m]
+  int trials = 20;              // per height
   std::uint64_t seed = 1;
   Randomization randomize;
   std::vector<std::string> overrides;  // applied to the scenario (dotted.key=value)
-  std::string canonical;          // resolved yaml, for the config hash
+  std::string canonical;               // resolved yaml, for the config hash
 };
 
 Experiment load_experiment(const std::string& path);
 
 // one trial of an experiment: its identity, seed and the scenario overrides it runs with
 struct TrialSpec {
-  int index = 0;        // global, heights outer, trials inner
+  int index = 0;  // global, heights outer, trials inner
   double height_m = 0.0;
   int trial = 0;
   std::uint64_t seed = 0;

@@ -20,24 +20,24 @@ struct StepObstacle {
 };
 
 struct RobotStart {
-  std::string urdf;          // resolved path
-  double x = 0.0, y = 0.0;   // trunk origin [m]
-  double z = -1.0;           // trunk origin height [m]; < 0: feet just touching the ground
-  double yaw = 0.0;          // [rad]
+  std::string urdf;         // resolved path
+  double x = 0.0, y = 0.0;  // trunk origin [m]
+  double z = -1.0;          // trunk origin height [m]; < 0: feet just touching the ground
+  double yaw = 0.0;         // [rad]
 };
 
 // decides a climbing run's outcome from the simulated state
 struct OutcomeConfig {
-  double flip_deg = 70.0;         // |roll| or |pitch| of the rear trunk beyond this: fell
-  double settle_s = 1.0;          // on top for this long: climbed
-  double stuck_window_s = 30.0;   // no progress within this window: stuck
-  double stuck_progress_m = 0.02; // progress of the trunk x that counts
+  double flip_deg = 70.0;          // |roll| or |pitch| of the rear trunk beyond this: fell
+  double settle_s = 1.0;           // on top for this long: climbed
+  double stuck_window_s = 30.0;    // no progress within this window: stuck
+  double stuck_progress_m = 0.02;  // progress of the trunk x that counts
 };
 
 struct Scenario {
-  std::string source;       // the yaml file
+  std::string source;  // the yaml file
   std::string name;
-  double duration = 10.0;   // [s]
+  double duration = 10.0;  // [s]
   WorldConfig world;
   std::vector<BoxObstacle> obstacles;
   std::optional<StepObstacle> step;
@@ -46,7 +46,7 @@ struct Scenario {
   SensorsConfig sensors;
   ControllerConfig controller;
   OutcomeConfig outcome;
-  std::string canonical;    // the resolved yaml text, for the config hash
+  std::string canonical;  // the resolved yaml text, for the config hash
 };
 
 // loads and checks a scenario; overrides are "dotted.key=value" applied before checking

@@ -17,7 +17,7 @@ struct Shard {
 
 struct SweepOptions {
   std::string out_dir;
-  int jobs = 0;         // 0: all cores
+  int jobs = 0;  // 0: all cores
   bool resume = false;
   Shard shard;
   bool progress = true;

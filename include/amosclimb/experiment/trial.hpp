@@ -23,25 +23,25 @@ struct TrialResult {
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;
   long steps = 0;
-  double max_torque_ratio = 0.0;        // servo torque / effort, joints within their range
+  double max_torque_ratio = 0.0;  // servo torque / effort, joints within their range
   std::string max_torque_joint;
-  double max_stop_torque_ratio = 0.0;   // torque while a joint leaned on its mechanical stop
+  double max_stop_torque_ratio = 0.0;  // torque while a joint leaned on its mechanical stop
   std::string max_stop_torque_joint;
-  double trunk_height_m = 0.0;       // final rear trunk origin height
-  double trunk_height_drift_m = 0.0; // max - min after 2 s of settling
-  double max_foot_sink_m = 0.0;      // deepest foot penetration into the ground
+  double trunk_height_m = 0.0;        // final rear trunk origin height
+  double trunk_height_drift_m = 0.0;  // max - min after 2 s of settling
+  double max_foot_sink_m = 0.0;       // deepest foot penetration into the ground
   bool trunk_touched_ground = false;
   double all_feet_contact_fraction = 0.0;  // of control steps after settling
-  double distance_m = 0.0;           // forward along the start heading
+  double distance_m = 0.0;                 // forward along the start heading
   double lateral_drift_m = 0.0;
   double heading_change_deg = 0.0;
   double mean_speed_mps = 0.0;
   double time_to_climb_s = -1.0;
-  double max_pitch_deg = 0.0;        // rear trunk segment
-  double max_body_angle_deg = 0.0;   // torso axis, tail to nose (body-substrate angle)
+  double max_pitch_deg = 0.0;       // rear trunk segment
+  double max_body_angle_deg = 0.0;  // torso axis, tail to nose (body-substrate angle)
   double max_backbone_deg = 0.0;
-  double com_elevation_m = 0.0;      // highest com z minus start com z
-  std::vector<double> final_pose;    // x y z qw qx qy qz of the rear trunk
+  double com_elevation_m = 0.0;    // highest com z minus start com z
+  std::vector<double> final_pose;  // x y z qw qx qy qz of the rear trunk
   // where the wall time went [s]
   double profile_collision_s = 0.0, profile_solver_s = 0.0;
   double profile_sensors_s = 0.0, profile_controller_s = 0.0, profile_observer_s = 0.0;

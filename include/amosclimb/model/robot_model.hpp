@@ -21,8 +21,8 @@ struct Shape {
 
 struct Link {
   std::string name;
-  double mass = 0.0;  // [kg]
-  Vec3 com = Vec3::Zero();  // centre of mass in the link frame [m]
+  double mass = 0.0;            // [kg]
+  Vec3 com = Vec3::Zero();      // centre of mass in the link frame [m]
   Mat3 inertia = Mat3::Zero();  // about the com, link axes [kg m^2]
   std::vector<Shape> shapes;
   int parent_joint = -1;  // index into RobotModel::joints, -1 for the root
@@ -32,12 +32,12 @@ struct Joint {
   std::string name;
   int parent_link = -1;
   int child_link = -1;
-  Pose origin;  // child frame in the parent frame at zero angle
+  Pose origin;                // child frame in the parent frame at zero angle
   Vec3 axis = Vec3::UnitZ();  // in the child (= joint) frame, unit length
-  double lower = 0.0;  // [rad]
-  double upper = 0.0;  // [rad]
-  double effort = 0.0;  // [N m]
-  double velocity = 0.0;  // [rad/s]
+  double lower = 0.0;         // [rad]
+  double upper = 0.0;         // [rad]
+  double effort = 0.0;        // [N m]
+  double velocity = 0.0;      // [rad/s]
 };
 
 enum class SensorType { kContact, kInfrared, kUltrasonic };
@@ -46,20 +46,20 @@ struct Sensor {
   std::string name;
   SensorType type = SensorType::kContact;
   int link = -1;
-  Pose origin;  // sensor frame in the link frame; rays run along its +x
-  std::string collision;  // contact: the collision shape that senses
+  Pose origin;               // sensor frame in the link frame; rays run along its +x
+  std::string collision;     // contact: the collision shape that senses
   double threshold_n = 0.0;  // contact: force that counts as contact [N]
   int horizontal_samples = 1;
   double horizontal_min = 0.0, horizontal_max = 0.0;  // [rad]
   int vertical_samples = 1;
   double vertical_min = 0.0, vertical_max = 0.0;  // [rad]
-  double range_min = 0.0, range_max = 0.0;  // [m]
+  double range_min = 0.0, range_max = 0.0;        // [m]
 };
 
 struct RobotModel {
   std::string name;
-  std::string source;  // the file it came from
-  std::vector<Link> links;  // topological order: parents before children
+  std::string source;         // the file it came from
+  std::vector<Link> links;    // topological order: parents before children
   std::vector<Joint> joints;  // index order of the urdf
   std::vector<Sensor> sensors;
 

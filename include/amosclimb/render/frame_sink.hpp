@@ -13,9 +13,9 @@ namespace amosclimb {
 
 struct FrameSinkConfig {
   CameraConfig camera;
-  std::string out_dir;     // frames go to out_dir/frame_000000.png, ...
-  std::string name;        // shown in the overlay
-  bool overlay = true;     // time (and at the end the outcome) in the top left
+  std::string out_dir;  // frames go to out_dir/frame_000000.png, ...
+  std::string name;     // shown in the overlay
+  bool overlay = true;  // time (and at the end the outcome) in the top left
 };
 
 class FrameSink {
@@ -32,5 +32,5 @@ std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameS
 }  // namespace amosclimb
 
 // the module's entry point: a new sink, owned by the caller (errors as amosclimb::Error)
-extern "C" amosclimb::FrameSink* amosclimb_create_frame_sink(const amosclimb::RobotModel& model,
-                                                              const amosclimb::FrameSinkConfig& config);
+extern "C" amosclimb::FrameSink* amosclimb_create_frame_sink(
+    const amosclimb::RobotModel& model, const amosclimb::FrameSinkConfig& config);

@@ -14,17 +14,17 @@ namespace amosclimb {
 struct CameraConfig {
   enum Kind { kSide, kChase, kFront };
   Kind kind = kSide;
-  int width = 1280;           // [px]
-  int height = 720;           // [px]
-  double fov_deg = 45.0;      // vertical field of view [deg]
-  double distance_m = 1.4;    // chase and front: eye to focus [m]
-  double elevation_deg = 25.0;  // chase and front: eye above the focus, seen from it [deg]
+  int width = 1280;              // [px]
+  int height = 720;              // [px]
+  double fov_deg = 45.0;         // vertical field of view [deg]
+  double distance_m = 1.4;       // chase and front: eye to focus [m]
+  double elevation_deg = 25.0;   // chase and front: eye above the focus, seen from it [deg]
   double side_distance_m = 1.6;  // side: eye to target [m]
-  double side_cut_m = 0.4;    // side: obstacles cut open this far on the camera's side of the
-                              // focus, so a wide step shows its profile; <= 0 keeps them whole [m]
+  double side_cut_m = 0.4;       // side: obstacles cut open this far on the camera's side of the
+                            // focus, so a wide step shows its profile; <= 0 keeps them whole [m]
   double side_elevation_deg = 5.0;  // side: a little from above [deg]
-  double lead_m = 0.25;       // side: look this far ahead of the focus along +x [m]
-  double near_m = 0.05;       // clip planes [m]
+  double lead_m = 0.25;             // side: look this far ahead of the focus along +x [m]
+  double near_m = 0.05;             // clip planes [m]
   double far_m = 60.0;
 };
 
@@ -68,7 +68,8 @@ class Renderer {
 
   // draws the shapes seen from the camera around focus; overlay_text (may be empty) goes
   // in the top-left corner
-  Image render(const std::vector<GeomView>& geoms, const Vec3& focus, const std::string& overlay_text);
+  Image render(const std::vector<GeomView>& geoms, const Vec3& focus,
+               const std::string& overlay_text);
 
   const CameraConfig& camera() const;
   const Palette& palette() const;

@@ -18,31 +18,32 @@ struct ContactConfig {
 };
 
 struct WorldConfig {
-  double dt = 0.005;            // physics step [s]
+  double dt = 0.01;  // physics step [s]
   StepMethod step = StepMethod::kWorldStep;
   int quickstep_iterations = 20;
   Vec3 gravity = Vec3(0, 0, -9.81);  // [m/s^2]
-  double erp = 0.2;             // joint error reduction per step [-]
-  double cfm = 1e-6;            // joint constraint force mixing [-]
+  double erp = 0.2;                  // joint error reduction per step [-]
+  double cfm = 1e-6;                 // joint constraint force mixing [-]
   ContactConfig contact;
 };
 
 // a solid box on the ground (the steps and walls of a scenario)
 struct BoxObstacle {
   std::string name = "box";
-  Vec3 size = Vec3(0.1, 0.1, 0.1);    // full extents [m]
-  Vec3 center = Vec3(0.5, 0, 0.05);   // [m]
-  double yaw = 0.0;                   // about z [rad]
-  double friction = 1.5;              // mu against the robot [-]
+  Vec3 size = Vec3(0.1, 0.1, 0.1);   // full extents [m]
+  Vec3 center = Vec3(0.5, 0, 0.05);  // [m]
+  double yaw = 0.0;                  // about z [rad]
+  double friction = 1.5;             // mu against the robot [-]
 };
 
 // position servo: velocity command v = gain * (target - angle), within the joint's speed limit,
 // torque within the joint's effort limit
 // torque within min(effort, holding + stiffness * |error|): compliant near the target
 struct ServoConfig {
-  double gain = 40.0;       // velocity per position error [1/s]
-  double stiffness = 60.0;  // torque per position error [N m/rad] (2.9 N m at 2.8 deg); 0 = full effort
-  double holding = 0.2;     // torque available at zero error [N m]
+  double gain = 40.0;  // velocity per position error [1/s]
+  double stiffness =
+      60.0;  // torque per position error [N m/rad] (2.9 N m at 2.8 deg); 0 = full effort
+  double holding = 0.2;  // torque available at zero error [N m]
 };
 
 const char* to_string(StepMethod m);

@@ -17,7 +17,7 @@ struct GeomView {
   Vec3 size = Vec3::Zero();
   double radius = 0.0;
   double length = 0.0;
-  Pose pose;     // world pose of the shape
+  Pose pose;      // world pose of the shape
   int link = -1;  // robot link, or -1 for an obstacle
   int obstacle = -1;
 };
@@ -28,7 +28,8 @@ enum ContactFlags : unsigned { kTouchGround = 1u, kTouchObstacle = 2u };
 class World {
  public:
   World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
-        const std::vector<BoxObstacle>& obstacles, const Pose& base, const std::vector<double>& angles);
+        const std::vector<BoxObstacle>& obstacles, const Pose& base,
+        const std::vector<double>& angles);
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -47,7 +48,7 @@ class World {
   double joint_torque(int joint) const;  // measured about the axis in the last step [N m]
   Pose link_pose(int link) const;        // link frame in the world
   Vec3 link_com(int link) const;
-  Vec3 link_velocity(int link) const;    // of the com [m/s]
+  Vec3 link_velocity(int link) const;  // of the com [m/s]
   Vec3 robot_com() const;
   // normal force on a named collision shape over the last step [N]
   double shape_normal_force(int link, const std::string& shape) const;

@@ -44,7 +44,8 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
     r.trial = j.at("trial").get<int>();
     r.seed = j.at("seed").get<std::uint64_t>();
     if (!outcome_from_string(j.at("outcome").get<std::string>(), r.outcome)) {
-      throw Error(located(source, 0, "unknown outcome '" + j.at("outcome").get<std::string>() + "'"));
+      throw Error(
+          located(source, 0, "unknown outcome '" + j.at("outcome").get<std::string>() + "'"));
     }
     r.message = j.value("message", "");
     r.time_to_climb_s = j.value("time_to_climb_s", -1.0);
@@ -73,9 +74,13 @@ std::string summary_to_json(const SweepSummary& s) {
   j["config_hash"] = s.config_hash;
   j["heights"] = nlohmann::json::array();
   for (const auto& h : s.heights) {
-    j["heights"].push_back({{"height_m", h.height_m}, {"trials", h.trials}, {"successes", h.successes},
-                            {"rate", h.rate}, {"wilson95", {h.wilson_lo, h.wilson_hi}},
-                            {"outcomes", h.outcomes}, {"paper_rate", h.paper_rate}});
+    j["heights"].push_back({{"height_m", h.height_m},
+                            {"trials", h.trials},
+                            {"successes", h.successes},
+                            {"rate", h.rate},
+                            {"wilson95", {h.wilson_lo, h.wilson_hi}},
+                            {"outcomes", h.outcomes},
+                            {"paper_rate", h.paper_rate}});
   }
   return j.dump(2) + "\n";
 }
@@ -83,7 +88,8 @@ std::string summary_to_json(const SweepSummary& s) {
 SweepMeta read_sweep_meta(const std::string& dir) {
   const std::string path = dir + "/sweep.json";
   std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the sweep description (is this a sweep directory?)"));
+  if (!in)
+    throw Error(located(path, 0, "cannot open the sweep description (is this a sweep directory?)"));
   try {
     const auto j = nlohmann::json::parse(in);
     return SweepMeta{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),

@@ -34,12 +34,17 @@ std::string model_summary_json(const RobotModel& model) {
   j["actuated_joints"] = model.joints.size();
   j["joints"] = nlohmann::json::array();
   for (const auto& jt : model.joints) {
-    j["joints"].push_back({{"name", jt.name}, {"type", "revolute"}, {"lower", jt.lower}, {"upper", jt.upper},
-                           {"effort", jt.effort}, {"velocity", jt.velocity}});
+    j["joints"].push_back({{"name", jt.name},
+                           {"type", "revolute"},
+                           {"lower", jt.lower},
+                           {"upper", jt.upper},
+                           {"effort", jt.effort},
+                           {"velocity", jt.velocity}});
   }
   j["sensors"] = nlohmann::json::array();
   for (const auto& s : model.sensors) {
-    j["sensors"].push_back({{"name", s.name}, {"type", to_string(s.type)}, {"parent", model.links[s.link].name}});
+    j["sensors"].push_back(
+        {{"name", s.name}, {"type", to_string(s.type)}, {"parent", model.links[s.link].name}});
   }
   j["leg_length_m"] = mean_leg_length(model);
   return j.dump(2);
@@ -56,7 +61,8 @@ std::string model_summary_text(const RobotModel& model) {
   }
   o << "  sensors: " << model.sensors.size() << "\n";
   for (const auto& s : model.sensors) {
-    o << "    " << s.name << "  " << to_string(s.type) << " on " << model.links[s.link].name << "\n";
+    o << "    " << s.name << "  " << to_string(s.type) << " on " << model.links[s.link].name
+      << "\n";
   }
   o << "  leg length: " << mean_leg_length(model) << " m\n";
   return o.str();
@@ -91,8 +97,10 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["max_backbone_deg"] = r.max_backbone_deg;
   j["com_elevation_m"] = r.com_elevation_m;
   j["final_pose"] = r.final_pose;
-  j["profile_s"] = {{"collision", r.profile_collision_s}, {"solver", r.profile_solver_s},
-                    {"sensors", r.profile_sensors_s}, {"controller", r.profile_controller_s},
+  j["profile_s"] = {{"collision", r.profile_collision_s},
+                    {"solver", r.profile_solver_s},
+                    {"sensors", r.profile_sensors_s},
+                    {"controller", r.profile_controller_s},
                     {"observer", r.profile_observer_s}};
   return j.dump(2);
 }

@@ -33,7 +33,8 @@ std::vector<double> read_heights(StrictMap& m) {
 }  // namespace
 
 Experiment load_experiment(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(located(path, 0, "cannot open the experiment file"));
+  if (!std::filesystem::exists(path))
+    throw Error(located(path, 0, "cannot open the experiment file"));
   const YAML::Node root = load_yaml_file(path);
   Experiment e;
   e.source = path;
@@ -65,7 +66,8 @@ Experiment load_experiment(const std::string& path) {
 }
 
 Baseline load_baseline(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw Error(located(path, 0, "cannot open the baseline file"));
+  if (!std::filesystem::exists(path))
+    throw Error(located(path, 0, "cannot open the baseline file"));
   const YAML::Node root = load_yaml_file(path);
   Baseline b;
   b.source = path;

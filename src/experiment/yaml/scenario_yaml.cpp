@@ -53,8 +53,9 @@ void read_world(StrictMap m, Scenario& s) {
   WorldConfig& w = s.world;
   w.dt = m.positive("dt", w.dt);
   if (w.dt > 0.02) m.fail("dt", "must be at most 0.02 s");
-  w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep" ? StepMethod::kQuickStep
-                                                                                      : StepMethod::kWorldStep;
+  w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep"
+               ? StepMethod::kQuickStep
+               : StepMethod::kWorldStep;
   w.quickstep_iterations = m.integer("quickstep_iterations", w.quickstep_iterations);
   if (w.quickstep_iterations < 1) m.fail("quickstep_iterations", "must be at least 1");
   w.gravity = m.vec3("gravity", w.gravity);
@@ -71,7 +72,8 @@ void read_robot(StrictMap m, Scenario& s) {
   const std::string urdf = m.text("urdf", "");
   if (urdf.empty()) m.fail("urdf", "is required");
   const auto base = std::filesystem::path(s.source).parent_path();
-  s.robot.urdf = std::filesystem::path(urdf).is_absolute() ? urdf : (base / urdf).lexically_normal().string();
+  s.robot.urdf =
+      std::filesystem::path(urdf).is_absolute() ? urdf : (base / urdf).lexically_normal().string();
   StrictMap start = m.map("start");
   s.robot.x = start.number("x", 0.0);
   s.robot.y = start.number("y", 0.0);
@@ -117,7 +119,8 @@ void read_bjc(StrictMap m, BjcConfig& c) {
   c.up_gain = m.non_negative("up_gain", c.up_gain);
   c.contact_lowpass = m.non_negative("contact_lowpass", c.contact_lowpass);
   c.search_threshold = m.number("search_threshold", c.search_threshold);
-  if (c.search_threshold < 0 || c.search_threshold >= 1) m.fail("search_threshold", "must be in [0, 1)");
+  if (c.search_threshold < 0 || c.search_threshold >= 1)
+    m.fail("search_threshold", "must be in [0, 1)");
   c.leak = m.non_negative("leak", c.leak);
   if (c.leak >= 1) m.fail("leak", "must be below 1");
   c.normalise_gain = m.non_negative("normalise_gain", c.normalise_gain);
@@ -153,10 +156,12 @@ Gait parse_gait(const std::string& g) {
 }
 
 void read_controller(StrictMap m, ControllerConfig& c) {
-  c.type = m.choice("type", "climbing", {"stand", "climbing"}) == "stand" ? ControllerType::kStand
-                                                                          : ControllerType::kClimbing;
+  c.type = m.choice("type", "climbing", {"stand", "climbing"}) == "stand"
+               ? ControllerType::kStand
+               : ControllerType::kClimbing;
   c.rate_hz = m.positive("rate_hz", c.rate_hz);
-  const auto nlc = gait_defaults(parse_gait(m.choice("gait", "wave", {"wave", "tetrapod", "tripod"})));
+  const auto nlc =
+      gait_defaults(parse_gait(m.choice("gait", "wave", {"wave", "tetrapod", "tripod"})));
   c.nlc = nlc;
   StrictMap cpg = m.map("cpg");
   c.nlc.cpg.mi = cpg.number("mi", nlc.cpg.mi);

@@ -10,7 +10,8 @@ namespace amosclimb {
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path)
     : node_(node), file_(std::move(file)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
-    throw Error(where(node_) + "error: '" + (path_.empty() ? "document" : path_) + "' must be a mapping");
+    throw Error(where(node_) + "error: '" + (path_.empty() ? "document" : path_) +
+                "' must be a mapping");
   }
 }
 
@@ -145,8 +146,8 @@ YAML::Node load_yaml_file(const std::string& path) {
   } catch (const YAML::BadFile&) {
     throw Error(located(path, 0, "cannot open the file"));
   } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": error: " + e.msg);
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                std::to_string(e.mark.column + 1) + ": error: " + e.msg);
   }
 }
 
@@ -154,15 +155,16 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
-                ": error: " + e.msg);
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                std::to_string(e.mark.column + 1) + ": error: " + e.msg);
   }
 }
 
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
-    if (eq == std::string::npos || eq == 0) throw Error("--set " + o + ": error: expected KEY=VALUE");
+    if (eq == std::string::npos || eq == 0)
+      throw Error("--set " + o + ": error: expected KEY=VALUE");
     const std::string key = o.substr(0, eq);
     YAML::Node value;
     try {
@@ -177,7 +179,8 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides
     std::vector<YAML::Node> chain{root};
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
       YAML::Node next = chain.back()[parts[i]];
-      if (next && !next.IsNull() && !next.IsMap()) throw Error("--set " + o + ": error: '" + parts[i] + "' is not a mapping");
+      if (next && !next.IsNull() && !next.IsMap())
+        throw Error("--set " + o + ": error: '" + parts[i] + "' is not a mapping");
       if (!next || next.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
       chain.push_back(chain.back()[parts[i]]);
     }
