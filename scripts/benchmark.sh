@@ -6,8 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 out="${1:-out/paper_sweep}"
-start=$(date +%s.%N)
+SECONDS=0
 build/bin/amosclimb sweep experiments/paper_sweep.yaml --out "$out"
-end=$(date +%s.%N)
-printf 'wall time of the sweep: %.1f s\n' "$(echo "$end - $start" | bc -l 2>/dev/null || python3 -c "print($end - $start)")"
+echo "wall time of the sweep: ${SECONDS} s"
 build/bin/amosclimb check "$out/summary.json" experiments/baselines/paper_sweep.yaml
