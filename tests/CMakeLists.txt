@@ -31,6 +31,6 @@ set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_
 
 # the success-rate regression: a reduced sweep (9 and 13 cm x 5 trials) through `check`
 add_test(NAME ci_sweep_regression
-  COMMAND sh -c "rm -rf ci_sweep && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep.yaml' --out ci_sweep --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/paper_sweep.yaml'"
+  COMMAND sh -c "rm -rf ci_sweep && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep.yaml' --out ci_sweep --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/ci_sweep.yaml'"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(ci_sweep_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)

@@ -17,6 +17,7 @@
 #include "commands.hpp"
 #include "render_module.hpp"
 #include "replay.hpp"
+#include "yaml_text.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -113,8 +114,8 @@ int run(const RenderOptions& o) {
   }
   if (scenario_path.empty())
     throw Error("render: error: needs a SCENARIO.yaml or --from DIR --trial ID");
-  if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
-  if (o.duration) sets.push_back("duration=" + std::to_string(*o.duration));
+  if (o.height) sets.push_back("world.step_obstacle.height=" + exact(*o.height));
+  if (o.duration) sets.push_back("duration=" + exact(*o.duration));
   const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
 

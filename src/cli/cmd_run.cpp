@@ -1,5 +1,6 @@
 // amosclimb run SCENARIO.yaml: one trial, a summary or json, optionally a csv trace.
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "amosclimb/model/urdf_loader.hpp"
 #include "commands.hpp"
 #include "replay.hpp"
+#include "yaml_text.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -53,7 +55,7 @@ int run(const RunOptions& o) {
   }
   if (scenario_path.empty())
     throw Error("run: error: needs a SCENARIO.yaml or --from DIR --trial ID");
-  if (o.height) sets.push_back("world.step_obstacle.height=" + std::to_string(*o.height));
+  if (o.height) sets.push_back("world.step_obstacle.height=" + exact(*o.height));
   const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
   std::unique_ptr<TraceWriter> trace;

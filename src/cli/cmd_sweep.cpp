@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/stats.hpp"
@@ -62,6 +63,25 @@ std::string experiment_name(const std::string& dir) {
   if (std::filesystem::exists(dir + "/summary.json"))
     return read_summary(dir + "/summary.json").experiment;
   return std::filesystem::path(meta.experiment).stem().string();
+}
+
+// a merge of shards must hold every trial of the experiment
+void check_complete(const std::vector<std::string>& dirs, const SweepMeta& meta) {
+  const auto expected = expand_trials(load_experiment(meta.experiment));
+  std::set<std::string> present;
+  for (const auto& r : read_records(dirs)) present.insert(r.id);
+  std::string missing;
+  int count = 0;
+  for (const auto& spec : expected) {
+    if (present.count(spec.id())) continue;
+    if (++count <= 5) missing += (missing.empty() ? "" : ", ") + spec.id();
+  }
+  if (count > 0) {
+    throw Error(located(dirs.front(), 0,
+                        "merge: " + std::to_string(count) + " of " +
+                            std::to_string(expected.size()) + " trials are missing (" + missing +
+                            (count > 5 ? ", ..." : "") + ")"));
+  }
 }
 
 int sweep(const SweepArgs& a) {
@@ -131,7 +151,10 @@ Action add_merge_command(CLI::App& app) {
   cmd->add_option("dirs", *dirs, "shard directories")->required();
   cmd->add_option("--out", *out, "output directory")->required();
   return [dirs, out] {
-    std::filesystem::create_directories(*out);
+    check_complete(*dirs, read_sweep_meta(dirs->front()));
+    std::error_code ec;
+    std::filesystem::create_directories(*out, ec);
+    if (ec) throw Error(located(*out, 0, "cannot make the output directory"));
     finish_summary(*dirs, *out, experiment_name(dirs->front()));
     return 0;
   };

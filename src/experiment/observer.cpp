@@ -132,6 +132,15 @@ bool TrialObserver::on_top(const World& world) const {
   return std::abs(pitch_deg(world)) < 30.0 && std::abs(roll_deg(world)) < 30.0;
 }
 
+// once the trunk has stood above the step's top, dropping back below half its height is a fall
+bool TrialObserver::fell_off(const World& world) {
+  const StepObstacle& s = *scenario_.step;
+  const Vec3 com = world.link_com(rear_);
+  const bool over = com.x() > s.distance && com.x() < s.distance + s.depth;
+  if (over && com.z() > s.height) was_up_ = true;
+  return was_up_ && com.z() < 0.5 * s.height;
+}
+
 void TrialObserver::check_outcome(const World& world) {
   const double t = world.time();
   const OutcomeConfig& o = scenario_.outcome;
@@ -143,6 +152,12 @@ void TrialObserver::check_outcome(const World& world) {
     return;
   }
   if (!scenario_.step) return;
+  if (fell_off(world)) {
+    r_.outcome = Outcome::kFell;
+    r_.message = "the trunk fell off the step";
+    decided_ = true;
+    return;
+  }
   if (on_top(world)) {
     if (on_top_since_ < 0) on_top_since_ = t;
     if (t - on_top_since_ >= o.settle_s) {

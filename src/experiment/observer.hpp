@@ -24,6 +24,7 @@ class TrialObserver {
  private:
   void check_outcome(const World& world);
   void observe_torques(const World& world);
+  bool fell_off(const World& world);
   bool on_top(const World& world) const;
   double pitch_deg(const World& world) const;
   double roll_deg(const World& world) const;
@@ -44,6 +45,7 @@ class TrialObserver {
   double min_z_ = 1e9, max_z_ = -1e9;
   long control_steps_ = 0, all_contact_steps_ = 0;
   double on_top_since_ = -1.0;
+  bool was_up_ = false;  // the trunk has stood above the step
   double window_start_t_ = 0.0, window_start_x_ = 0.0;
 };
 

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -92,6 +93,13 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   _exit(code);
 }
 
+// a worker that crashed by itself (not stopped from outside)
+bool crashed(int status) {
+  if (WIFEXITED(status)) return WEXITSTATUS(status) != 0;
+  const int sig = WTERMSIG(status);
+  return sig == SIGSEGV || sig == SIGFPE || sig == SIGABRT || sig == SIGBUS || sig == SIGILL;
+}
+
 // a worker that died without a record: the trial is recorded as a numerical failure
 void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
                   int status) {
@@ -171,6 +179,18 @@ std::vector<TrialSpec> pending_trials(const Experiment& e, const SweepOptions& o
   return todo;
 }
 
+// records made with another configuration (or program version) must not be mixed in
+void check_resumable(const std::string& dir, const std::string& hash) {
+  for (const auto& r : read_records({dir})) {
+    if (r.config_hash != hash || r.version != AMOSCLIMB_VERSION) {
+      throw Error(located(dir, 0,
+                          "holds trial " + r.id + " of another configuration (hash " +
+                              r.config_hash + ", version " + r.version +
+                              "); resume needs the same experiment"));
+    }
+  }
+}
+
 void write_meta(const SweepContext& ctx, const std::string& dir) {
   std::ostringstream m;
   m << "{\n  \"experiment\": \"" << fs::absolute(ctx.experiment.source).string()
@@ -208,6 +228,7 @@ int run_sweep(const Experiment& e, const SweepOptions& o) {
   SweepContext ctx{e, scenario_text, load_urdf(probe.robot.urdf), ""};
   ctx.hash = experiment_hash(e, scenario_text, read_text(probe.robot.urdf));
   prepare_dir(o.out_dir);
+  if (o.resume) check_resumable(o.out_dir, ctx.hash);
   write_meta(ctx, o.out_dir);
   const auto todo = pending_trials(e, o);
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -230,7 +251,14 @@ int run_sweep(const Experiment& e, const SweepOptions& o) {
     const TrialSpec spec = it->second;
     running.erase(it);
     const std::string path = trial_path(o.out_dir, spec);
-    if (!fs::exists(path)) record_crash(ctx, spec, o.out_dir, status);
+    if (!fs::exists(path)) {
+      // a worker stopped from outside (time limit, ctrl-c) leaves no record: resume reruns it
+      if (!crashed(status)) {
+        progress.done(spec, Outcome::kTimeout);
+        continue;
+      }
+      record_crash(ctx, spec, o.out_dir, status);
+    }
     progress.done(spec, outcome_of(path));
   }
   return static_cast<int>(todo.size());

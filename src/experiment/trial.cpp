@@ -2,8 +2,6 @@
 // observers of the state after every step.
 #include "amosclimb/experiment/trial.hpp"
 
-#include <ode/ode.h>
-
 #include <chrono>
 #include <cmath>
 
@@ -106,7 +104,7 @@ std::vector<std::string> trace_columns(const Scenario& s) {
 TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
                       const TrialHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
-  dRandSetSeed(static_cast<unsigned long>(seed & 0xffffffffUL));
+  World::seed_solver(seed);
   SensorSuite sensors(model, scenario.sensors, seed);
   const JointLayout& layout = sensors.layout();
   auto controller = make_controller(scenario.controller);

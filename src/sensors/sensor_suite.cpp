@@ -49,7 +49,7 @@ SensorFrame SensorSuite::read(const World& world) {
   }
   for (int leg = 0; leg < kLegs; ++leg) {
     f.foot_force[leg] = foot_contact_force(world, *fc_[leg]);
-    f.fc[leg] = foot_contact_signal(f.foot_force[leg], config_.contact_threshold_n);
+    f.fc[leg] = foot_contact_signal(f.foot_force[leg], fc_[leg]->threshold_n);
     f.ir[leg] = add_noise(infrared_reading(world, *ir_[leg]), a, 0, 1, rng_);
   }
   for (int k = 0; k < 2; ++k)

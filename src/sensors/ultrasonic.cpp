@@ -12,7 +12,6 @@ double ultrasonic_reading(const World& world, const Sensor& sensor) {
     if (d >= 0 && (nearest < 0 || d < nearest)) nearest = d;
   }
   if (nearest < 0) return 0.0;
-  // inside the blind zone (range_min) the sensor saturates
   return std::clamp(1.0 - nearest / sensor.range_max, 0.0, 1.0);
 }
 

@@ -328,6 +328,10 @@ World::World(const RobotModel& model, const WorldConfig& config, const ServoConf
 
 World::~World() = default;
 
+void World::seed_solver(std::uint64_t seed) {
+  dRandSetSeed(static_cast<unsigned long>(seed & 0xffffffffUL));
+}
+
 void World::set_targets(const std::vector<double>& targets) {
   if (targets.size() != impl_->model.joints.size()) {
     throw Error("set_targets: " + std::to_string(targets.size()) + " targets for " +

@@ -69,6 +69,27 @@ TEST(Vrn, ApproximatesAProductAndReversesWithTheSteeringInput) {
   EXPECT_NEAR(v.step(0.0, 1.0), 0.0, 1e-9);
 }
 
+// which legs swing together, over many cycles
+TEST(Locomotion, TetrapodSwingsDiagonalPairs) {
+  Locomotion nlc(gait_defaults(Gait::kTetrapod));
+  int most = 0;
+  for (int t = 0; t < 400; ++t) {
+    const auto& legs = nlc.step();
+    int swinging = 0;
+    for (const auto& l : legs) swinging += l.swing;
+    most = std::max(most, swinging);
+    // a segment's two legs never swing together
+    EXPECT_FALSE(legs[kR1].swing && legs[kL1].swing) << t;
+    EXPECT_FALSE(legs[kR2].swing && legs[kL2].swing) << t;
+    EXPECT_FALSE(legs[kR3].swing && legs[kL3].swing) << t;
+    // the pairs are diagonal: R3 with L2, R2 with L1, R1 with L3
+    if (legs[kR3].swing) {
+      EXPECT_FALSE(legs[kL3].swing || legs[kR2].swing) << t;
+    }
+  }
+  EXPECT_LE(most, 3);  // a pair, with the next one lifting as the last lands
+}
+
 TEST(Locomotion, TripodUsesHalfPeriodDelays) {
   const LocomotionConfig c = gait_defaults(Gait::kTripod);
   EXPECT_NEAR(c.cpg.mi, 0.18, 1e-12);

@@ -37,13 +37,16 @@ struct ClimbTrace {
   }
 };
 
-constexpr double kEdge = 0.75, kHeight = 0.13;
+// the step's edge and top, from the scenario (the controller never sees them)
+double kEdge = 0.0, kHeight = 0.0;
 
 const ClimbTrace& climb() {
   static const ClimbTrace trace = [] {
     ClimbTrace t;
     const RobotModel m = load_urdf(test::amos2_urdf());
     const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"));
+    kEdge = s.step->distance;
+    kHeight = s.step->height;
     t.names = trace_columns(s);
     TrialHooks hooks;
     hooks.want_signals = true;

@@ -15,8 +15,11 @@ enum class Gait { kWave, kTetrapod, kTripod };
 
 struct LocomotionConfig {
   Gait gait = Gait::kWave;
-  CpgConfig cpg;            // mi and pp threshold (set from the gait unless given)
-  int delay_steps = 16;     // t_d between successive legs [control steps] (0.8 s at 20 Hz)
+  CpgConfig cpg;         // mi and pp threshold (set from the gait unless given)
+  int delay_steps = 16;  // t_d between successive legs [control steps] (0.8 s at 20 Hz)
+  // how many t_d each leg lags, in delay-line order R3 R2 R1 L3 L2 L1; a uniform 0..5 is the
+  // paper's wave (and, with t_d half a period, the tripod); the tetrapod needs L3 beside R1
+  std::array<int, kLegs> delay_slots{0, 1, 2, 3, 4, 5};
   double steer_left = 1.0;  // vrn inputs: +1 forward, -1 backward per side
   double steer_right = 1.0;
   double phase_switch = 0.0;   // psn switch input
@@ -46,6 +49,10 @@ class Locomotion {
   const std::array<LegPattern, kLegs>& legs() const { return legs_; }
   // position of a leg in the delay line (R3 first)
   static int delay_order(int leg);
+  // the leg's lag behind the right hind leg [control steps]
+  int delay_of(int leg) const {
+    return config_.delay_slots[delay_order(leg)] * config_.delay_steps;
+  }
 
  private:
   LocomotionConfig config_;

@@ -1,5 +1,5 @@
 #pragma once
-// json views of models and results (the only nlohmann-json user is report.cpp).
+// json views of models and results (nlohmann-json is used in src/experiment/json/ only).
 #include <string>
 
 #include "amosclimb/experiment/trial.hpp"

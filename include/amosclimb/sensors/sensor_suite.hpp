@@ -12,7 +12,6 @@ namespace amosclimb {
 
 struct SensorsConfig {
   double noise = 0.0;  // uniform noise amplitude on every normalised channel (and rad on angles)
-  double contact_threshold_n = 0.5;  // normal force that counts as foot contact [N]
 };
 
 // controller joint order -> model joint index, built once per model

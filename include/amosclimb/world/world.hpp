@@ -1,6 +1,7 @@
 #pragma once
 // one trial's physics: an ode world built from a RobotModel, owned and freed by this object.
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -33,6 +34,9 @@ class World {
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
+
+  // seeds ode's process-wide generator (quickstep's constraint order) for this trial
+  static void seed_solver(std::uint64_t seed);
 
   // servo targets, one per model joint [rad]; clamped 2 deg inside the joint range
   void set_targets(const std::vector<double>& targets);

@@ -24,8 +24,16 @@ std::vector<double> read_heights(StrictMap& m) {
   if (!m.has("heights")) m.fail("heights", "is required");
   const auto heights = m.numbers("heights");
   if (heights.empty()) m.fail("heights", "must list at least one height");
-  for (double h : heights) {
-    if (!(h > 0) || h > 1.0) m.fail("heights", "must be positive heights in metres (at most 1 m)");
+  for (size_t i = 0; i < heights.size(); ++i) {
+    if (!(heights[i] > 0) || heights[i] > 1.0) {
+      m.fail("heights", "must be positive heights in metres (at most 1 m)");
+    }
+    // trial ids name heights in millimetres: two heights may not share one
+    for (size_t k = 0; k < i; ++k) {
+      if (std::lround(heights[i] * 1000) == std::lround(heights[k] * 1000)) {
+        m.fail("heights", "must differ by at least 1 mm (trials are named by millimetre)");
+      }
+    }
   }
   return heights;
 }

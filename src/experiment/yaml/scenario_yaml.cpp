@@ -118,6 +118,7 @@ void read_bjc(StrictMap m, BjcConfig& c) {
   if (c.up_threshold < 0 || c.up_threshold >= 1) m.fail("up_threshold", "must be in [0, 1)");
   c.up_gain = m.non_negative("up_gain", c.up_gain);
   c.contact_lowpass = m.non_negative("contact_lowpass", c.contact_lowpass);
+  if (c.contact_lowpass >= 1) m.fail("contact_lowpass", "must be below 1");
   c.search_threshold = m.number("search_threshold", c.search_threshold);
   if (c.search_threshold < 0 || c.search_threshold >= 1)
     m.fail("search_threshold", "must be in [0, 1)");
@@ -160,6 +161,7 @@ void read_controller(StrictMap m, ControllerConfig& c) {
                ? ControllerType::kStand
                : ControllerType::kClimbing;
   c.rate_hz = m.positive("rate_hz", c.rate_hz);
+  if (c.rate_hz < 1 || c.rate_hz > 1000) m.fail("rate_hz", "must be 1..1000 Hz");
   const auto nlc =
       gait_defaults(parse_gait(m.choice("gait", "wave", {"wave", "tetrapod", "tripod"})));
   c.nlc = nlc;
@@ -186,6 +188,7 @@ void read_controller(StrictMap m, ControllerConfig& c) {
 
 void read_outcome(StrictMap m, OutcomeConfig& o) {
   o.flip_deg = m.positive("flip_deg", o.flip_deg);
+  if (o.flip_deg > 89) m.fail("flip_deg", "must be below 90 deg");
   o.settle_s = m.non_negative("settle_s", o.settle_s);
   o.stuck_window_s = m.positive("stuck_window_s", o.stuck_window_s);
   o.stuck_progress_m = m.non_negative("stuck_progress_m", o.stuck_progress_m);
@@ -211,6 +214,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path,
   StrictMap top(root, path, "");
   s.name = top.text("name", std::filesystem::path(path).stem().string());
   s.duration = top.positive("duration", s.duration);
+  if (s.duration > 1e5) top.fail("duration", "must be at most 100000 s");
   read_world(top.map("world"), s);
   read_robot(top.map("robot"), s);
   StrictMap servo = top.map("servo");
