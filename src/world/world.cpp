@@ -5,6 +5,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <mutex>
 
@@ -17,9 +20,22 @@ namespace {
 constexpr int kMaxFeedback = 512;      // foot contact points with force feedback per step
 constexpr double kStopMargin = 0.035;  // servo targets stay 2 deg inside the joint range [rad]
 
+// ode's own errors and failed internal checks would abort(): end with one line instead
+[[noreturn]] void ode_failure(int, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  std::fprintf(stderr, "amosclimb: error: ode gave up (%s): the simulation became invalid\n", text);
+  std::fflush(nullptr);
+  std::_Exit(3);
+}
+
 void init_ode_once() {
   static std::once_flag flag;
-  std::call_once(flag, [] { dInitODE2(0); });
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dSetErrorHandler(&ode_failure);
+    dSetDebugHandler(&ode_failure);
+  });
 }
 
 Vec3 to_vec(const dReal* v) {

@@ -120,6 +120,14 @@ TEST(CliRun, JsonHasTheResultKeys) {
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 21);  // header + 20 control steps
 }
 
+TEST(CliRun, OdeInternalFailureEndsWithOneLineNotAnAbort) {
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                         " --set 'world.gravity=[0, 0, 1e308]'");
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_NE(r.err.find("amosclimb: error: ode gave up"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+}
+
 TEST(CliRun, HeightMustBePositive) {
   const auto r = run_cli("run " + test::source_path("scenarios/step_13cm.yaml") + " --height -0.1");
   EXPECT_EQ(r.exit_code, 2);
