@@ -5,7 +5,8 @@ include(GoogleTest)
 function(amosclimb_test name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   add_executable(test_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/support/scenes.cpp)
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/scenes.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/recorded_trace.cpp)
   target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
                              ${CMAKE_SOURCE_DIR}/src)
   target_compile_definitions(test_${name} PRIVATE

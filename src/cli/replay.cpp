@@ -1,12 +1,9 @@
 #include "replay.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/experiment.hpp"
-#include "amosclimb/experiment/scenario.hpp"
 
 namespace amosclimb::cli {
 
@@ -18,12 +15,7 @@ Replay prepare_replay(const std::string& dir, const std::string& trial) {
       std::find_if(records.begin(), records.end(), [&](const auto& r) { return r.id == trial; });
   if (it == records.end()) throw Error(located(dir, 0, "has no trial '" + trial + "'"));
   const Experiment e = load_experiment(meta.experiment);
-  const Scenario probe = load_scenario(e.scenario, e.overrides);
-  std::ifstream s(e.scenario), u(probe.robot.urdf);
-  std::stringstream st, ut;
-  st << s.rdbuf();
-  ut << u.rdbuf();
-  const std::string hash = experiment_hash(e, st.str(), ut.str());
+  const std::string hash = experiment_hash(e);
   if (hash != it->config_hash) {
     throw Error(located(dir, 0,
                         "the experiment, scenario or URDF changed since the sweep (hash " + hash +

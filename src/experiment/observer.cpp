@@ -144,8 +144,7 @@ bool TrialObserver::fell_off(const World& world) {
 void TrialObserver::check_outcome(const World& world) {
   const double t = world.time();
   const OutcomeConfig& o = scenario_.outcome;
-  if (std::abs(pitch_deg(world)) > o.flip_deg || std::abs(roll_deg(world)) > o.flip_deg ||
-      world.link_pose(rear_).position.z() < -0.05) {
+  if (std::abs(pitch_deg(world)) > o.flip_deg || std::abs(roll_deg(world)) > o.flip_deg) {
     r_.outcome = Outcome::kFell;
     r_.message = "the trunk rolled or pitched over";
     decided_ = true;

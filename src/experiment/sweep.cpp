@@ -192,12 +192,9 @@ void check_resumable(const std::string& dir, const std::string& hash) {
 }
 
 void write_meta(const SweepContext& ctx, const std::string& dir) {
-  std::ostringstream m;
-  m << "{\n  \"experiment\": \"" << fs::absolute(ctx.experiment.source).string()
-    << "\",\n  \"scenario\": \"" << fs::absolute(ctx.experiment.scenario).string()
-    << "\",\n  \"config_hash\": \"" << ctx.hash << "\",\n  \"version\": \"" << AMOSCLIMB_VERSION
-    << "\"\n}\n";
-  write_atomically(dir + "/sweep.json", m.str());
+  const SweepMeta m{fs::absolute(ctx.experiment.source).string(),
+                    fs::absolute(ctx.experiment.scenario).string(), ctx.hash, AMOSCLIMB_VERSION};
+  write_atomically(dir + "/sweep.json", sweep_meta_to_json(m));
 }
 
 }  // namespace
@@ -219,6 +216,11 @@ void write_atomically(const std::string& path, const std::string& text) {
 std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
                             const std::string& urdf_text) {
   return fnv1a(e.canonical + "\n--\n" + scenario_text + "\n--\n" + urdf_text);
+}
+
+std::string experiment_hash(const Experiment& e) {
+  const Scenario s = load_scenario(e.scenario, e.overrides);
+  return experiment_hash(e, read_text(e.scenario), read_text(s.robot.urdf));
 }
 
 int run_sweep(const Experiment& e, const SweepOptions& o) {

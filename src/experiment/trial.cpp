@@ -34,10 +34,10 @@ double standing_height(const RobotModel& model, const std::vector<double>& angle
   return -lowest + 0.0005;
 }
 
-std::vector<double> to_model_order(const MotorCommand& cmd, const JointLayout& layout, size_t n) {
-  std::vector<double> t(n, 0.0);
-  for (int id = 0; id < kJoints; ++id) t[layout.model_index[id]] = cmd.target[id];
-  return t;
+// fills `targets` (model order) from a command (controller order), reusing its storage
+void to_model_order(const MotorCommand& cmd, const JointLayout& layout,
+                    std::vector<double>& targets) {
+  for (int id = 0; id < kJoints; ++id) targets[layout.model_index[id]] = cmd.target[id];
 }
 
 void append_row(std::vector<double>& row, const SensorFrame& f, const MotorCommand& cmd,
@@ -119,6 +119,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
   const long total = std::lround(scenario.duration / scenario.world.dt);
   std::vector<double> row;
+  std::vector<double> targets(model.joints.size(), 0.0);
   const double frame_interval =
       hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
   FrameClock frames{hooks, frame_interval, std::lround(scenario.duration / frame_interval)};
@@ -131,7 +132,8 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       const SensorFrame f = sensors.read(world);
       const auto t1 = clock::now();
       const MotorCommand cmd = controller->step(f);
-      world.set_targets(to_model_order(cmd, layout, model.joints.size()));
+      to_model_order(cmd, layout, targets);
+      world.set_targets(targets);
       sensors_s += std::chrono::duration<double>(t1 - t0).count();
       controller_s += std::chrono::duration<double>(clock::now() - t1).count();
       obs.on_control(world, f);

@@ -5,53 +5,24 @@
 
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
+#include "recorded_trace.hpp"
 #include "test_paths.hpp"
 
 namespace amosclimb {
 namespace {
 
-struct ClimbTrace {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  TrialResult result;
-  int col(const std::string& n) const {
-    for (size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == n) return static_cast<int>(i);
-    }
-    throw std::runtime_error("no column " + n);
-  }
-  double at(size_t row, const std::string& n) const { return rows[row][col(n)]; }
-  // first time a condition holds, or -1
-  template <class F>
-  double first(F f, size_t from = 0) const {
-    for (size_t i = from; i < rows.size(); ++i) {
-      if (f(i)) return at(i, "time");
-    }
-    return -1;
-  }
-  size_t row_at(double t) const {
-    for (size_t i = 0; i < rows.size(); ++i) {
-      if (at(i, "time") >= t) return i;
-    }
-    return rows.size();
-  }
-};
+using ClimbTrace = test::RecordedTrace;
 
 // the step's edge and top, from the scenario (the controller never sees them)
 double kEdge = 0.0, kHeight = 0.0;
 
 const ClimbTrace& climb() {
   static const ClimbTrace trace = [] {
-    ClimbTrace t;
     const RobotModel m = load_urdf(test::amos2_urdf());
     const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"));
     kEdge = s.step->distance;
     kHeight = s.step->height;
-    t.names = trace_columns(s);
-    TrialHooks hooks;
-    hooks.want_signals = true;
-    hooks.on_control = [&](const World&, const std::vector<double>& row) { t.rows.push_back(row); };
-    t.result = run_trial(m, s, 1, hooks);
+    const ClimbTrace t = test::record_trial(m, s, 1);
     return t;
   }();
   return trace;
@@ -65,6 +36,7 @@ TEST(Climb13cm, ClimbsWithinTheServoLimits) {
   const auto& t = climb();
   EXPECT_EQ(t.result.outcome, Outcome::kClimbed) << t.result.message;
   EXPECT_LE(t.result.max_torque_ratio, 1.0 + 1e-9);
+  EXPECT_LE(t.result.max_stop_torque_ratio, 1.0);  // no joint forced hard onto its stop either
   EXPECT_GT(t.result.com_elevation_m, 0.10);
 }
 
@@ -82,11 +54,19 @@ TEST(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
 
 TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
   const auto& t = climb();
+  const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") || on_top(t, i, "R1"); });
-  double max_before = -90;
-  for (size_t i = 0; i < t.row_at(front); ++i)
-    max_before = std::max(max_before, t.at(i, "body_angle_deg"));
-  EXPECT_GT(max_before, 3.0);  // rearing: the nose rises (flat walking stays within 1 deg)
+  ASSERT_GT(us, 0);
+  ASSERT_GT(front, us);
+  // the same trial's flat approach, before the step is detected, is the reference
+  double flat = 0, rearing = -90;
+  for (size_t i = 0; i < t.row_at(us); ++i)
+    flat = std::max(flat, std::abs(t.at(i, "body_angle_deg")));
+  for (size_t i = t.row_at(us); i < t.row_at(front); ++i) {
+    rearing = std::max(rearing, t.at(i, "body_angle_deg"));
+  }
+  EXPECT_LT(flat, 2.0);
+  EXPECT_GT(rearing, flat + 4.0);  // measured: flat 1.1 deg, rearing 8.5 deg
 }
 
 TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {

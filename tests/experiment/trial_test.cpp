@@ -7,6 +7,7 @@
 #include <map>
 
 #include "amosclimb/model/urdf_loader.hpp"
+#include "recorded_trace.hpp"
 #include "test_paths.hpp"
 
 namespace amosclimb {
@@ -23,28 +24,7 @@ Scenario scenario(const std::string& name, std::vector<std::string> sets = {}) {
   return load_scenario(test::source_path("scenarios/" + name + ".yaml"), sets);
 }
 
-// a trace as columns, collected through the control hook
-struct Trace {
-  std::vector<std::string> names;
-  std::vector<std::vector<double>> rows;
-  int col(const std::string& n) const {
-    for (size_t i = 0; i < names.size(); ++i) {
-      if (names[i] == n) return static_cast<int>(i);
-    }
-    throw std::runtime_error("no column " + n);
-  }
-  double at(size_t row, const std::string& n) const { return rows[row][col(n)]; }
-};
-
-TrialResult run_traced(const Scenario& s, Trace& trace, std::uint64_t seed = 1) {
-  trace.names = trace_columns(s);
-  TrialHooks hooks;
-  hooks.want_signals = true;
-  hooks.on_control = [&](const World&, const std::vector<double>& row) {
-    trace.rows.push_back(row);
-  };
-  return run_trial(model(), s, seed, hooks);
-}
+using Trace = test::RecordedTrace;
 
 TEST(Stand, HoldsStillOnAllSixFeet) {
   const TrialResult r = run_trial(model(), scenario("stand"), 1);
@@ -105,8 +85,7 @@ std::vector<double> tc_crossings(const Trace& t, const std::string& leg) {
 }
 
 TEST(Walk, DelayLineLagsSuccessiveLegsByPoint8Seconds) {
-  Trace t;
-  run_traced(scenario("walk_flat", {"duration=20"}), t);
+  const Trace t = test::record_trial(model(), scenario("walk_flat", {"duration=20"}), 1);
   const char* order[] = {"R3", "R2", "R1", "L3", "L2", "L1"};
   for (int k = 0; k + 1 < 6; ++k) {
     const auto a = tc_crossings(t, order[k]), b = tc_crossings(t, order[k + 1]);

@@ -67,6 +67,8 @@ struct SweepSummary {
 // the hash of everything that decides a trial: experiment, scenario and urdf texts
 std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
                             const std::string& urdf_text);
+// the same, reading the experiment's scenario and its urdf from disk
+std::string experiment_hash(const Experiment& e);
 
 // runs the experiment's share of trials; returns the number of trials that ran now
 int run_sweep(const Experiment& e, const SweepOptions& o);
@@ -90,11 +92,13 @@ std::string summary_to_json(const SweepSummary& s);
 
 // DIR/sweep.json: what a sweep directory was made from
 struct SweepMeta {
-  std::string experiment;
+  std::string experiment;  // absolute paths
   std::string scenario;
   std::string config_hash;
+  std::string version;
 };
 SweepMeta read_sweep_meta(const std::string& dir);
+std::string sweep_meta_to_json(const SweepMeta& m);
 
 // writes text to path through path.tmp and a rename
 void write_atomically(const std::string& path, const std::string& text);

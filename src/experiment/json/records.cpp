@@ -85,6 +85,14 @@ std::string summary_to_json(const SweepSummary& s) {
   return j.dump(2) + "\n";
 }
 
+std::string sweep_meta_to_json(const SweepMeta& m) {
+  const nlohmann::json j{{"experiment", m.experiment},
+                         {"scenario", m.scenario},
+                         {"config_hash", m.config_hash},
+                         {"version", m.version}};
+  return j.dump(2) + "\n";
+}
+
 SweepMeta read_sweep_meta(const std::string& dir) {
   const std::string path = dir + "/sweep.json";
   std::ifstream in(path);
@@ -93,7 +101,7 @@ SweepMeta read_sweep_meta(const std::string& dir) {
   try {
     const auto j = nlohmann::json::parse(in);
     return SweepMeta{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),
-                     j.at("config_hash").get<std::string>()};
+                     j.at("config_hash").get<std::string>(), j.value("version", "")};
   } catch (const nlohmann::json::exception& e) {
     throw Error(located(path, 0, std::string("bad sweep description: ") + e.what()));
   }
