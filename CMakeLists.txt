@@ -51,7 +51,7 @@ amosclimb_warnings(amosclimb_core)
 # the renderer: a shared module that only `amosclimb render` loads (OSMesa maps ~45 MB of llvm)
 file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 add_library(amosclimb_render SHARED ${RENDER_SOURCES})
-set_target_properties(amosclimb_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set_target_properties(amosclimb_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/amosclimb)
 target_link_libraries(amosclimb_render PUBLIC amosclimb_core PRIVATE PkgConfig::OSMESA PNG::PNG)
 amosclimb_warnings(amosclimb_render)
 
@@ -59,9 +59,16 @@ file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(amosclimb ${CLI_SOURCES})
 target_link_libraries(amosclimb PRIVATE amosclimb_core CLI11::CLI11 ${CMAKE_DL_LIBS})
 add_dependencies(amosclimb amosclimb_render)
-target_compile_definitions(amosclimb PRIVATE AMOSCLIMB_SCRIPTS_DIR="${CMAKE_SOURCE_DIR}/scripts"
-  AMOSCLIMB_RENDER_MODULE="$<TARGET_FILE:amosclimb_render>")
 amosclimb_warnings(amosclimb)
+
+# the build tree has the installed layout, so the binary finds its companions relative to itself
+set(AMOSCLIMB_PLOT_SCRIPTS scripts/plot_sweep.py scripts/plot_trace.py scripts/plot_cells.py)
+foreach(script ${AMOSCLIMB_PLOT_SCRIPTS})
+  configure_file(${script} ${CMAKE_BINARY_DIR}/share/amosclimb/${script} COPYONLY)
+endforeach()
+install(TARGETS amosclimb RUNTIME DESTINATION bin)
+install(TARGETS amosclimb_render LIBRARY DESTINATION lib/amosclimb)
+install(PROGRAMS ${AMOSCLIMB_PLOT_SCRIPTS} DESTINATION share/amosclimb/scripts)
 
 if(AMOSCLIMB_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""Success rate against step height with Wilson 95 % intervals and the paper's points.
+"""Success rate against step height with Wilson 95 % intervals, one curve per combination of
+the other varied keys, and the reference's points where it measured.
 
 usage: plot_sweep.py SWEEP_DIR [OUT.png]   (reads SWEEP_DIR/summary.json)
 """
@@ -11,7 +12,59 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+HEIGHT = "world.step_obstacle.height"
 LEG_LENGTH_CM = 17.5
+
+
+def short(key):
+    return "height" if key == HEIGHT else key.rsplit(".", 1)[-1]
+
+
+def curves(summary):
+    """cells grouped by their values other than the height, in the summary's order"""
+    groups = {}
+    for cell in summary["cells"]:
+        rest = tuple((short(k), v) for k, v in cell["values"].items() if k != HEIGHT)
+        groups.setdefault(rest, []).append(cell)
+    return groups
+
+
+def label(rest):
+    return ", ".join(f"{v}" if k == "variant" else f"{k} {v}" for k, v in rest) or "amosclimb"
+
+
+def bar_plot(summary, ax):
+    """no height varied: one bar per cell"""
+    cells = summary["cells"]
+    names = [label(tuple((short(k), v) for k, v in c["values"].items())) for c in cells]
+    rates = [100 * c["rate"] for c in cells]
+    lo = [100 * (c["rate"] - c["wilson95"][0]) for c in cells]
+    hi = [100 * (c["wilson95"][1] - c["rate"]) for c in cells]
+    ax.bar(range(len(cells)), rates, yerr=[lo, hi], capsize=3, color="tab:blue")
+    ax.set_xticks(range(len(cells)), names, rotation=45, ha="right", fontsize=7)
+    ax.set_ylabel("climbed [%]")
+
+
+def height_plot(summary, ax):
+    for i, (rest, cells) in enumerate(curves(summary).items()):
+        cells = sorted(cells, key=lambda c: c["values"][HEIGHT])
+        h = [100 * c["values"][HEIGHT] for c in cells]
+        r = [100 * c["rate"] for c in cells]
+        lo = [100 * (c["rate"] - c["wilson95"][0]) for c in cells]
+        hi = [100 * (c["wilson95"][1] - c["rate"]) for c in cells]
+        dx = 0.04 * (i - (len(curves(summary)) - 1) / 2)
+        ax.errorbar([x + dx for x in h], r, yerr=[lo, hi], fmt="o-", capsize=3, label=label(rest))
+    ref = [c for c in summary["cells"] if c.get("reference")]
+    if ref:
+        ax.plot([100 * c["values"][HEIGHT] for c in ref],
+                [100 * c["reference"]["successes"] / c["reference"]["trials"] for c in ref],
+                "s", color="tab:red", mfc="none", ms=9, label=summary.get("reference") or "paper")
+    ax.set_xlabel("step height [cm]")
+    ax.set_ylabel("climbed [%]")
+    top = ax.secondary_xaxis("top", functions=(lambda x: 100 * x / LEG_LENGTH_CM,
+                                                 lambda p: p * LEG_LENGTH_CM / 100))
+    top.set_xlabel("% of leg length")
+    ax.legend(loc="lower left", fontsize=7)
 
 
 def main():
@@ -21,23 +74,14 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else sweep + "/success_rate.png"
     with open(sweep + "/summary.json") as f:
         summary = json.load(f)
-    heights = [100 * h["height_m"] for h in summary["heights"]]
-    rates = [100 * h["rate"] for h in summary["heights"]]
-    lo = [100 * (h["rate"] - h["wilson95"][0]) for h in summary["heights"]]
-    hi = [100 * (h["wilson95"][1] - h["rate"]) for h in summary["heights"]]
-    paper = [100 * h.get("paper_rate", 1.0) for h in summary["heights"]]
-    fig, ax = plt.subplots(figsize=(5, 3.4), dpi=100)
-    ax.errorbar(heights, rates, yerr=[lo, hi], fmt="o-", capsize=4, label="amosclimb (Wilson 95 %)")
-    ax.plot(heights, paper, "s", color="tab:red", label="paper (20 trials each)")
-    ax.set_xlabel("step height [cm]")
-    ax.set_ylabel("climbed [%]")
+    fig, ax = plt.subplots(figsize=(6, 3.8), dpi=100)
+    if HEIGHT in summary.get("keys", []):
+        height_plot(summary, ax)
+    else:
+        bar_plot(summary, ax)
     ax.set_ylim(-5, 108)
     ax.set_title(summary.get("experiment", ""))
-    top = ax.secondary_xaxis("top", functions=(lambda h: 100 * h / LEG_LENGTH_CM,
-                                                 lambda p: p * LEG_LENGTH_CM / 100))
-    top.set_xlabel("% of leg length")
     ax.grid(alpha=0.3)
-    ax.legend(loc="lower left", fontsize=8)
     fig.tight_layout()
     fig.savefig(out)
     print("plot:", out)

@@ -45,25 +45,9 @@ amosclimb=${AMOSCLIMB:-$repo/build/bin/amosclimb}
 amosclimb=$(realpath "$amosclimb")
 experiment=$(realpath "$experiment")
 
-# heights x trials, from the experiment's top-level keys (flow or block lists); 0 if unreadable
-total_trials() {
-  awk '
-    { sub(/#.*/, "") }
-    /^[^ \t-]/ { in_heights = 0 }
-    /^heights:/ {
-      v = $0; sub(/^heights:[ \t]*/, "", v)
-      if (v ~ /^\[.*\]/) { gsub(/[][ \t]/, "", v); heights = v == "" ? 0 : split(v, a, ",") }
-      else if (v == "") { in_heights = 1 }
-      next
-    }
-    in_heights && /^[ \t]*- / { heights++ }
-    /^trials:/ { v = $0; sub(/^trials:[ \t]*/, "", v); gsub(/[ \t]/, "", v); trials = v }
-    END { if (trials == "") trials = 20; print (trials ~ /^[0-9]+$/) ? heights * trials : 0 }
-  ' "$experiment"
-}
-
-total=$(total_trials)
-((total > 0)) || die "$experiment: cannot read its heights and trials"
+# the experiment's trial count, as the binary expands it (cells x trials)
+total=$("$amosclimb" sweep "$experiment" --count) || die "$experiment: cannot read the experiment"
+((total > 0)) || die "$experiment: has no trials"
 ((tasks <= total)) || die "--tasks $tasks: the experiment has only $total trials"
 
 # trials of share k: indices i < total with i % tasks == k

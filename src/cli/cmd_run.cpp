@@ -33,11 +33,11 @@ struct RunOptions {
 };
 
 void print_replay(const TrialRecord& rec, const TrialResult& r) {
-  const bool same_outcome = rec.outcome == r.outcome;
-  const bool same_pose = rec.final_pose == r.final_pose;
+  const bool same_outcome = rec.result.outcome == r.outcome;
+  const bool same_pose = rec.result.final_pose == r.final_pose;
   std::cout << "replay of " << rec.id << ": outcome " << to_string(r.outcome) << " (recorded "
-            << to_string(rec.outcome) << "), final pose " << (same_pose ? "identical" : "DIFFERENT")
-            << "\n";
+            << to_string(rec.result.outcome) << "), final pose "
+            << (same_pose ? "identical" : "DIFFERENT") << "\n";
   if (!same_outcome || !same_pose)
     throw Error("replay of " + rec.id + ": error: did not reproduce the record");
 }

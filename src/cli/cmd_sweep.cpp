@@ -8,6 +8,7 @@
 #include "amosclimb/experiment/stats.hpp"
 #include "amosclimb/experiment/sweep.hpp"
 #include "commands.hpp"
+#include "results_io.hpp"
 
 namespace amosclimb::cli {
 namespace {
@@ -20,54 +21,12 @@ struct SweepArgs {
   std::string shard;
   int shard_count = 0;
   bool quiet = false;
+  bool count = false;
 };
 
-// the success-rate plot beside the summary; a missing python or matplotlib only warns
-void plot_summary(const std::string& dir) {
-  const std::string script = std::string(AMOSCLIMB_SCRIPTS_DIR) + "/plot_sweep.py";
-  if (!std::filesystem::exists(script)) return;
-  // debian's python3-matplotlib belongs to /usr/bin/python3, which may not be first on the path
-  const std::string python =
-      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string cmd = python + " -c 'import matplotlib' >/dev/null 2>&1 && " + python + " '" +
-                          script + "' '" + dir + "' >/dev/null 2>&1";
-  if (std::system(cmd.c_str()) != 0) {
-    std::cerr << "note: no success-rate plot (needs python3-matplotlib)\n";
-  } else {
-    std::cout << "plot: " << dir << "/success_rate.png\n";
-  }
-}
-
-void finish_summary(const std::vector<std::string>& dirs, const std::string& out,
-                    const std::string& name) {
-  const auto records = read_records(dirs);
-  if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
-  const std::string hash = records.front().config_hash;
-  for (const auto& r : records) {
-    if (r.config_hash != hash) {
-      throw Error(located(
-          r.id, 0,
-          "was made with another configuration (hash " + r.config_hash + " vs " + hash + ")"));
-    }
-  }
-  const SweepSummary s = summarize(records, name, hash);
-  write_summary(s, out);
-  std::cout << summary_table(s);
-  std::cout << "summary: " << out << "/summary.json\n";
-  plot_summary(out);
-}
-
-// the name a shard's own summary carries (the experiment may name itself other than its file)
-std::string experiment_name(const std::string& dir) {
-  const SweepMeta meta = read_sweep_meta(dir);
-  if (std::filesystem::exists(dir + "/summary.json"))
-    return read_summary(dir + "/summary.json").experiment;
-  return std::filesystem::path(meta.experiment).stem().string();
-}
-
 // a merge of shards must hold every trial of the experiment
-void check_complete(const std::vector<std::string>& dirs, const SweepMeta& meta) {
-  const auto expected = expand_trials(load_experiment(meta.experiment));
+void check_complete(const std::vector<std::string>& dirs, const Experiment& e) {
+  const auto expected = expand_trials(e);
   std::set<std::string> present;
   for (const auto& r : read_records(dirs)) present.insert(r.id);
   std::string missing;
@@ -86,6 +45,10 @@ void check_complete(const std::vector<std::string>& dirs, const SweepMeta& meta)
 
 int sweep(const SweepArgs& a) {
   const Experiment e = load_experiment(a.experiment);
+  if (a.count) {
+    std::cout << expand_trials(e).size() << "\n";
+    return 0;
+  }
   SweepOptions o;
   o.out_dir = a.out.empty() ? "out/" + e.name : a.out;
   o.jobs = a.jobs;
@@ -95,43 +58,64 @@ int sweep(const SweepArgs& a) {
   if (a.jobs < 0) throw Error("--jobs: error: must not be negative");
   const int ran = run_sweep(e, o);
   std::cerr << "ran " << ran << " trials (shard " << o.shard.index << "/" << o.shard.count << ")\n";
-  finish_summary({o.out_dir}, o.out_dir, e.name);
+  finish_summary({o.out_dir}, o.out_dir, e);
   return 0;
+}
+
+const CellSummary* find_cell(const SweepSummary& s, const Values& values) {
+  for (const auto& c : s.cells) {
+    if (same_values(c.values, values)) return &c;
+  }
+  return nullptr;
+}
+
+std::string cell_text(const Values& values) {
+  std::string t;
+  for (const auto& [k, v] : values)
+    t += (t.empty() ? "" : ", ") + short_key(k) + " " + display_value(k, v);
+  return t.empty() ? "(the one cell)" : t;
+}
+
+// a summary whose counts contradict themselves is not checked
+void check_consistent(const SweepSummary& s, const std::string& path) {
+  if (s.cells.empty()) throw Error(located(path, 0, "holds no cells"));
+  for (const auto& c : s.cells) {
+    int sum = 0;
+    for (const auto& kv : c.outcomes) sum += kv.second;
+    if (c.trials < 1 || c.successes < 0 || c.successes > c.trials || sum != c.trials)
+      throw Error(located(path, 0, "cell " + cell_text(c.values) + " has inconsistent counts"));
+  }
 }
 
 int check(const std::string& summary_path, const std::string& baseline_path) {
   const SweepSummary s = read_summary(summary_path);
+  check_consistent(s, summary_path);
   const Baseline b = load_baseline(baseline_path);
+  for (const auto& base : b.cells) {
+    if (!find_cell(s, base.values)) {
+      throw Error(located(baseline_path, base.line,
+                          "cell " + cell_text(base.values) + " is missing from " + summary_path));
+    }
+  }
   bool ok = true;
-  int checked = 0;
-  for (const auto& base : b.rates) {
-    const HeightSummary* h = nullptr;
-    for (const auto& x : s.heights) {
-      if (std::abs(x.height_m - base.height_m) < 1e-6) h = &x;
-    }
-    if (!h) {
-      std::printf("%4.0f cm: not in this summary, not checked\n", base.height_m * 100);
-      continue;
-    }
-    ++checked;
-    const double p = binomial_cdf(h->successes, h->trials, base.rate);
+  for (const auto& base : b.cells) {
+    const CellSummary& c = *find_cell(s, base.values);
+    const double p = binomial_cdf(c.successes, c.trials, base.rate);
     const bool below = p < b.level;
     ok = ok && !below;
     std::printf(
-        "%4.0f cm: %d/%d climbed, baseline %.0f %%: P(X <= %d | n = %d, p = %.2f) = %.4f %s %.2f: "
-        "%s\n",
-        h->height_m * 100, h->successes, h->trials, 100 * base.rate, h->successes, h->trials,
+        "%s: %d/%d climbed, baseline %.0f %%: P(X <= %d | n = %d, p = %.2f) = %.4f %s %.2f: %s\n",
+        cell_text(c.values).c_str(), c.successes, c.trials, 100 * base.rate, c.successes, c.trials,
         base.rate, p, below ? "<" : ">=", b.level,
         below ? "FAIL, significantly below baseline" : "ok");
   }
-  if (checked == 0) throw Error(located(summary_path, 0, "shares no height with " + baseline_path));
   return ok ? 0 : 1;
 }
 
 }  // namespace
 
 Action add_sweep_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("sweep", "run an experiment: heights x trials, in parallel");
+  auto* cmd = app.add_subcommand("sweep", "run an experiment: cells x trials, in parallel");
   auto a = std::make_shared<SweepArgs>();
   cmd->add_option("experiment", a->experiment, "the experiment YAML")->required();
   cmd->add_option("--out", a->out, "output directory (default out/NAME)");
@@ -141,6 +125,7 @@ Action add_sweep_command(CLI::App& app) {
   cmd->add_option("--shard-count", a->shard_count,
                   "N for index-only schedulers (JOB_COMPLETION_INDEX)");
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  cmd->add_flag("--count", a->count, "print the number of trials and exit");
   return [a] { return sweep(*a); };
 }
 
@@ -151,11 +136,20 @@ Action add_merge_command(CLI::App& app) {
   cmd->add_option("dirs", *dirs, "shard directories")->required();
   cmd->add_option("--out", *out, "output directory")->required();
   return [dirs, out] {
-    check_complete(*dirs, read_sweep_meta(dirs->front()));
+    const SweepMeta meta = read_sweep_meta(dirs->front());
+    for (const auto& d : *dirs) {
+      const SweepMeta other = read_sweep_meta(d);
+      if (other.config_hash != meta.config_hash)
+        throw Error(located(d, 0,
+                            "holds another experiment (hash " + other.config_hash + ", " +
+                                dirs->front() + " has " + meta.config_hash + ")"));
+    }
+    const Experiment e = load_experiment(meta.experiment);
+    check_complete(*dirs, e);
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
     if (ec) throw Error(located(*out, 0, "cannot make the output directory"));
-    finish_summary(*dirs, *out, experiment_name(dirs->front()));
+    finish_summary(*dirs, *out, e);
     return 0;
   };
 }

@@ -13,5 +13,8 @@ Action add_sweep_command(CLI::App& app);
 Action add_merge_command(CLI::App& app);
 Action add_check_command(CLI::App& app);
 Action add_render_command(CLI::App& app);
+Action add_compare_command(CLI::App& app);
+Action add_limit_command(CLI::App& app);
+Action add_config_command(CLI::App& app);
 
 }  // namespace amosclimb::cli

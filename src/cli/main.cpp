@@ -5,9 +5,23 @@
 #include "amosclimb/core/error.hpp"
 #include "commands.hpp"
 
+namespace {
+
+std::string subcommand_list(CLI::App& app) {
+  std::string list = "commands:\n";
+  for (const auto* sub : app.get_subcommands({})) {
+    std::string name = sub->get_name();
+    name.resize(std::max<size_t>(name.size(), 10), ' ');
+    list += "  " + name + sub->get_description() + "\n";
+  }
+  return list + "run 'amosclimb COMMAND --help' for a command's options\n";
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   CLI::App app{"amosclimb: AMOS II reactive climbing simulator"};
-  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("amosclimb ") + AMOSCLIMB_VERSION);
   std::vector<std::pair<CLI::App*, amosclimb::cli::Action>> actions;
   const auto add = [&](amosclimb::cli::Action (*f)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();
@@ -15,16 +29,26 @@ int main(int argc, char** argv) {
     actions.emplace_back(app.get_subcommands({})[before], action);
   };
   add(amosclimb::cli::add_model_command);
+  add(amosclimb::cli::add_config_command);
   add(amosclimb::cli::add_run_command);
   add(amosclimb::cli::add_sweep_command);
   add(amosclimb::cli::add_merge_command);
   add(amosclimb::cli::add_check_command);
+  add(amosclimb::cli::add_compare_command);
+  add(amosclimb::cli::add_limit_command);
   add(amosclimb::cli::add_render_command);
+  app.add_subcommand("help", "list the commands");
+  if (argc < 2) {
+    std::cerr << "amosclimb: error: needs a command\n" << subcommand_list(app);
+    return 2;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e);
     std::cerr << "amosclimb: error: " << e.what() << "\n";
+    if (dynamic_cast<const CLI::ExtrasError*>(&e) && app.get_subcommands().empty())
+      std::cerr << subcommand_list(app);
     return 2;
   }
   try {
@@ -38,5 +62,6 @@ int main(int argc, char** argv) {
     std::cerr << "amosclimb: error: " << e.what() << "\n";
     return 2;
   }
-  return 2;
+  std::cout << subcommand_list(app);
+  return 0;
 }

@@ -6,12 +6,12 @@
 #include <string>
 
 #include "amosclimb/core/error.hpp"
+#include "install_paths.hpp"
 
 namespace amosclimb::cli {
 
 std::unique_ptr<FrameSink> load_frame_sink(const RobotModel& model, const FrameSinkConfig& config) {
-  const char* env = std::getenv("AMOSCLIMB_RENDER_MODULE");
-  const std::string path = env && *env ? env : AMOSCLIMB_RENDER_MODULE;
+  const std::string path = render_module();
   // kept loaded for the life of the process: the sink's code lives there
   static void* handle = nullptr;
   if (!handle) handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);

@@ -1,7 +1,5 @@
 #include "amosclimb/core/rng.hpp"
 
-#include <cmath>
-
 namespace amosclimb {
 
 std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
@@ -11,9 +9,14 @@ std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) {
   return z ^ (z >> 31);
 }
 
-std::uint64_t trial_seed(std::uint64_t experiment_seed, double height_m, int trial_index) {
-  const auto height_um = static_cast<std::uint64_t>(std::llround(height_m * 1e6));
-  return mix_seed(mix_seed(experiment_seed, height_um), static_cast<std::uint64_t>(trial_index));
+std::uint64_t trial_seed(std::uint64_t experiment_seed, std::uint64_t cell_key, int trial_index) {
+  return mix_seed(mix_seed(experiment_seed, cell_key), static_cast<std::uint64_t>(trial_index));
+}
+
+std::uint64_t text_hash(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+  return h;
 }
 
 }  // namespace amosclimb

@@ -1,82 +1,217 @@
-// per-height success rates with wilson intervals, from trial records only.
+// per-cell success rates with wilson intervals, from trial records only.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
+#include "amosclimb/experiment/results.hpp"
 #include "amosclimb/experiment/stats.hpp"
-#include "amosclimb/experiment/sweep.hpp"
 
 namespace amosclimb {
-
-SweepSummary summarize(const std::vector<TrialRecord>& records, const std::string& experiment,
-                       const std::string& hash) {
-  SweepSummary s;
-  s.experiment = experiment;
-  s.config_hash = hash;
-  std::map<long, HeightSummary> by_height;  // keyed by micrometres
-  for (const auto& r : records) {
-    HeightSummary& h = by_height[std::lround(r.height_m * 1e6)];
-    h.height_m = r.height_m;
-    ++h.trials;
-    if (r.outcome == Outcome::kClimbed) ++h.successes;
-    ++h.outcomes[to_string(r.outcome)];
-  }
-  for (auto& kv : by_height) {
-    HeightSummary h = kv.second;
-    h.rate = h.trials ? static_cast<double>(h.successes) / h.trials : 0.0;
-    const Interval w = wilson_interval(h.successes, h.trials);
-    h.wilson_lo = w.lo;
-    h.wilson_hi = w.hi;
-    h.paper_rate = 1.0;  // paper section v: 20/20 at every height 9..13 cm
-    s.heights.push_back(h);
-  }
-  return s;
-}
-
 namespace {
 
-std::string outcome_list(const HeightSummary& h) {
+const char* kOutcomes[] = {"climbed", "completed", "stuck", "fell", "timeout", "numerical_failure"};
+
+bool same_value(const std::string& a, const std::string& b) {
+  return canonical_value(a) == canonical_value(b);
+}
+
+const std::string* find_value(const Values& values, const std::string& key) {
+  for (const auto& [k, v] : values) {
+    if (k == key) return &v;
+  }
+  return nullptr;
+}
+
+// the reference point that measured this cell: its height, and the reference's other values
+std::optional<ReferencePoint> reference_for(const Values& cell, const Experiment& e) {
+  if (!e.reference) return std::nullopt;
+  const std::string* h = find_value(cell, kHeightKey);
+  if (!h) return std::nullopt;
+  Values rest;
+  for (const auto& kv : cell) {
+    if (kv.first != kHeightKey) rest.push_back(kv);
+  }
+  if (!same_values(rest, e.reference_cells)) return std::nullopt;
+  for (const auto& p : e.reference->climbing) {
+    if (std::abs(p.height_m - std::strtod(h->c_str(), nullptr)) < 1e-9) return p;
+  }
+  return std::nullopt;
+}
+
+CellSummary finish_cell(CellSummary c, std::vector<double> times) {
+  c.rate = c.trials ? static_cast<double>(c.successes) / c.trials : 0.0;
+  const Interval w = wilson_interval(c.successes, c.trials);
+  c.wilson_lo = w.lo;
+  c.wilson_hi = w.hi;
+  if (!times.empty()) c.time_to_climb_s = quartiles(times);
+  return c;
+}
+
+int outcome_count(const CellSummary& c, const std::string& k) {
+  const auto it = c.outcomes.find(k);
+  return it == c.outcomes.end() ? 0 : it->second;
+}
+
+std::string outcome_list(const CellSummary& c) {
   std::string o;
-  for (const auto& kv : h.outcomes)
+  for (const auto& kv : c.outcomes)
     o += (o.empty() ? "" : " ") + kv.first + "=" + std::to_string(kv.second);
   return o;
 }
 
-std::string summary_csv(const SweepSummary& s) {
-  std::ostringstream o;
-  o << "height_m,trials,successes,rate,wilson95_lo,wilson95_hi,paper_rate,climbed,stuck,fell,"
-       "timeout,"
-       "numerical_failure\n";
-  for (const auto& h : s.heights) {
-    auto count = [&](const char* k) {
-      const auto it = h.outcomes.find(k);
-      return it == h.outcomes.end() ? 0 : it->second;
-    };
-    char line[256];
-    std::snprintf(line, sizeof line, "%.3f,%d,%d,%.4f,%.4f,%.4f,%.2f,%d,%d,%d,%d,%d\n", h.height_m,
-                  h.trials, h.successes, h.rate, h.wilson_lo, h.wilson_hi, h.paper_rate,
-                  count("climbed"), count("stuck"), count("fell"), count("timeout"),
-                  count("numerical_failure"));
-    o << line;
-  }
-  return o.str();
+std::string pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
 }
 
 }  // namespace
 
-void write_summary(const SweepSummary& s, const std::string& dir) {
+bool is_success(Outcome o) {
+  return o == Outcome::kClimbed;
+}
+
+Quartiles quartiles(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const auto at = [&v](double q) {
+    const double pos = q * (v.size() - 1);
+    const size_t i = static_cast<size_t>(std::floor(pos));
+    const size_t k = std::min(i + 1, v.size() - 1);
+    return v[i] + (pos - i) * (v[k] - v[i]);
+  };
+  return {at(0.25), at(0.5), at(0.75)};
+}
+
+bool same_values(const Values& a, const Values& b) {
+  if (a.size() != b.size()) return false;
+  for (const auto& [k, v] : a) {
+    const std::string* other = find_value(b, k);
+    if (!other || !same_value(v, *other)) return false;
+  }
+  return true;
+}
+
+std::string short_key(const std::string& key) {
+  if (key == kHeightKey) return "height";
+  const auto dot = key.rfind('.');
+  return dot == std::string::npos ? key : key.substr(dot + 1);
+}
+
+std::string display_value(const std::string& key, const std::string& value) {
+  if (key != kHeightKey) return value;
+  return number_text(std::round(std::strtod(value.c_str(), nullptr) * 1e6) / 1e4) + " cm";
+}
+
+SweepSummary summarize(const std::vector<TrialRecord>& records, const std::string& experiment,
+                       const std::string& hash, const Experiment* e) {
+  SweepSummary s;
+  s.experiment = experiment;
+  s.config_hash = hash;
+  if (e) {
+    for (const auto& f : e->factors) s.keys.push_back(f.key);
+    if (e->reference) s.reference_label = e->reference->label;
+  } else if (!records.empty()) {
+    for (const auto& kv : records.front().cell) s.keys.push_back(kv.first);
+  }
+  std::vector<CellSummary> cells;
+  std::vector<std::vector<double>> times;
+  for (const auto& r : records) {
+    size_t i = 0;
+    while (i < cells.size() && !same_values(cells[i].values, r.cell)) ++i;
+    if (i == cells.size()) {
+      cells.emplace_back();
+      cells.back().values = r.cell;
+      if (e) cells.back().reference = reference_for(r.cell, *e);
+      times.emplace_back();
+    }
+    CellSummary& c = cells[i];
+    ++c.trials;
+    ++c.outcomes[to_string(r.result.outcome)];
+    if (is_success(r.result.outcome)) {
+      ++c.successes;
+      times[i].push_back(r.result.time_to_climb_s);
+    }
+  }
+  for (size_t i = 0; i < cells.size(); ++i) s.cells.push_back(finish_cell(cells[i], times[i]));
+  return s;
+}
+
+std::string summary_csv(const SweepSummary& s) {
+  std::ostringstream o;
+  for (const auto& k : s.keys) o << k << ",";
+  o << "trials,successes,rate,wilson95_lo,wilson95_hi,time_to_climb_q1_s,time_to_climb_median_s,"
+       "time_to_climb_q3_s,reference_successes,reference_trials";
+  for (const char* k : kOutcomes) o << "," << k;
+  o << "\n";
+  const auto num = [](double v) { return number_text(v); };
+  for (const auto& c : s.cells) {
+    for (const auto& k : s.keys) {
+      const std::string* v = find_value(c.values, k);
+      o << (v ? *v : "null") << ",";
+    }
+    o << c.trials << "," << c.successes << "," << num(c.rate) << "," << num(c.wilson_lo) << ","
+      << num(c.wilson_hi) << ",";
+    if (c.time_to_climb_s) {
+      o << num(c.time_to_climb_s->q1) << "," << num(c.time_to_climb_s->median) << ","
+        << num(c.time_to_climb_s->q3) << ",";
+    } else {
+      o << "null,null,null,";
+    }
+    if (c.reference) {
+      o << c.reference->successes << "," << c.reference->trials;
+    } else {
+      o << "null,null";
+    }
+    for (const char* k : kOutcomes) o << "," << outcome_count(c, k);
+    o << "\n";
+  }
+  return o.str();
+}
+
+void write_results(const SweepSummary& s, const std::vector<TrialRecord>& records,
+                   const std::string& dir) {
+  write_atomically(dir + "/trials.csv", trials_csv(records));
   write_atomically(dir + "/summary.csv", summary_csv(s));
   write_atomically(dir + "/summary.json", summary_to_json(s));
 }
 
 std::string summary_table(const SweepSummary& s) {
+  std::vector<size_t> width;
+  for (const auto& k : s.keys) {
+    size_t w = short_key(k).size();
+    for (const auto& c : s.cells) {
+      const std::string* v = find_value(c.values, k);
+      w = std::max(w, v ? display_value(k, *v).size() : 1);
+    }
+    width.push_back(w + 2);
+  }
+  const bool with_reference = !s.reference_label.empty();
   std::ostringstream o;
-  o << "height   climbed  rate    wilson 95 %      paper  outcomes\n";
-  for (const auto& h : s.heights) {
-    char line[256];
-    std::snprintf(line, sizeof line, "%4.0f cm  %2d/%-2d   %5.1f %%  [%5.1f, %5.1f] %%  %3.0f %%  ",
-                  h.height_m * 100, h.successes, h.trials, 100 * h.rate, 100 * h.wilson_lo,
-                  100 * h.wilson_hi, 100 * h.paper_rate);
-    o << line << outcome_list(h) << "\n";
+  for (size_t i = 0; i < s.keys.size(); ++i) o << pad(short_key(s.keys[i]), width[i]);
+  o << "climbed  rate     wilson 95 %        ttc median  " << (with_reference ? "paper   " : "")
+    << "outcomes\n";
+  for (const auto& c : s.cells) {
+    for (size_t i = 0; i < s.keys.size(); ++i) {
+      const std::string* v = find_value(c.values, s.keys[i]);
+      o << pad(v ? display_value(s.keys[i], *v) : "-", width[i]);
+    }
+    char line[160];
+    std::snprintf(line, sizeof line, "%3d/%-3d  %5.1f %%  [%5.1f, %5.1f] %%  ", c.successes,
+                  c.trials, 100 * c.rate, 100 * c.wilson_lo, 100 * c.wilson_hi);
+    o << line;
+    if (c.time_to_climb_s) {
+      std::snprintf(line, sizeof line, "%6.1f s    ", c.time_to_climb_s->median);
+      o << line;
+    } else {
+      o << "     -      ";
+    }
+    if (with_reference) {
+      o << pad(c.reference ? std::to_string(c.reference->successes) + "/" +
+                                 std::to_string(c.reference->trials)
+                           : "-",
+               8);
+    }
+    o << outcome_list(c) << "\n";
   }
   return o.str();
 }

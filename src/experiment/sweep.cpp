@@ -1,6 +1,8 @@
 // the batch runner: a fork-per-trial process pool with atomic per-trial records.
 #include "amosclimb/experiment/sweep.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,6 +13,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -32,10 +36,9 @@ std::string read_text(const std::string& path) {
   return s.str();
 }
 
-std::string fnv1a(const std::string& text, std::uint64_t h = 1469598103934665603ULL) {
-  for (unsigned char c : text) h = (h ^ c) * 1099511628211ULL;
+std::string fnv1a(const std::string& text) {
   char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(text_hash(text)));
   return buf;
 }
 
@@ -51,26 +54,17 @@ struct SweepContext {
   std::string hash;
 };
 
-TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::string& hash) {
+TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::string& hash,
+                        std::optional<double> height) {
   TrialRecord rec;
   rec.id = spec.id();
   rec.index = spec.index;
-  rec.height_m = spec.height_m;
   rec.trial = spec.trial;
   rec.seed = spec.seed;
-  rec.outcome = r.outcome;
-  rec.message = r.message;
-  rec.time_to_climb_s = r.time_to_climb_s;
-  rec.max_pitch_deg = r.max_pitch_deg;
-  rec.max_backbone_deg = r.max_backbone_deg;
-  rec.com_elevation_m = r.com_elevation_m;
-  rec.max_torque_ratio = r.max_torque_ratio;
-  rec.max_torque_joint = r.max_torque_joint;
-  rec.max_stop_torque_ratio = r.max_stop_torque_ratio;
-  rec.sim_time_s = r.sim_time_s;
-  rec.wall_time_s = r.wall_time_s;
-  rec.real_time_factor = r.real_time_factor;
-  rec.final_pose = r.final_pose;
+  rec.cell = spec.cell.values;
+  rec.drawn = spec.drawn;
+  rec.height_m = height;
+  rec.result = r;
   rec.overrides = spec.overrides;
   rec.config_hash = hash;
   rec.version = AMOSCLIMB_VERSION;
@@ -84,7 +78,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   try {
     const Scenario s = parse_scenario(ctx.scenario_text, ctx.experiment.scenario, spec.overrides);
     const TrialResult r = run_trial(ctx.model, s, spec.seed);
-    write_atomically(trial_path(dir, spec), record_to_json(make_record(spec, r, ctx.hash)));
+    const auto height = s.step ? std::optional<double>(s.step->height) : std::nullopt;
+    write_atomically(trial_path(dir, spec), record_to_json(make_record(spec, r, ctx.hash, height)));
   } catch (const std::exception& e) {
     std::cerr << spec.id() << ": " << e.what() << "\n";
     code = 3;
@@ -108,7 +103,8 @@ void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::str
   r.message = WIFSIGNALED(status)
                   ? "worker killed by signal " + std::to_string(WTERMSIG(status))
                   : "worker exited with code " + std::to_string(WEXITSTATUS(status));
-  write_atomically(trial_path(dir, spec), record_to_json(make_record(spec, r, ctx.hash)));
+  write_atomically(trial_path(dir, spec),
+                   record_to_json(make_record(spec, r, ctx.hash, std::nullopt)));
 }
 
 class Progress {
@@ -142,7 +138,7 @@ class Progress {
 
 Outcome outcome_of(const std::string& path) {
   try {
-    return record_from_json(read_text(path), path).outcome;
+    return record_from_json(read_text(path), path).result.outcome;
   } catch (const Error&) {
     return Outcome::kNumericalFailure;
   }
@@ -169,14 +165,44 @@ void prepare_dir(const std::string& dir) {
   remove_stale_temporaries(dir);
 }
 
-std::vector<TrialSpec> pending_trials(const Experiment& e, const SweepOptions& o) {
+std::vector<TrialSpec> pending_trials(const std::vector<TrialSpec>& specs, const SweepOptions& o) {
   std::vector<TrialSpec> todo;
-  for (const auto& spec : expand_trials(e)) {
+  for (const auto& spec : specs) {
     if (spec.index % o.shard.count != o.shard.index) continue;
     if (o.resume && fs::exists(trial_path(o.out_dir, spec))) continue;
     todo.push_back(spec);
   }
   return todo;
+}
+
+// one sweep at a time per directory: an advisory lock held for the sweep's life
+class DirLock {
+ public:
+  explicit DirLock(const std::string& dir) {
+    const std::string path = dir + "/.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) throw Error(located(dir, 0, "cannot create the lock file .lock"));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw Error(located(dir, 0, "another sweep is writing to this directory (.lock is held)"));
+    }
+  }
+  ~DirLock() { ::close(fd_); }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// an --out that already holds another experiment's trials is refused before anything runs
+void check_foreign(const std::string& dir, const std::string& hash) {
+  if (!fs::exists(dir + "/sweep.json")) return;
+  const SweepMeta m = read_sweep_meta(dir);
+  if (m.config_hash == hash && m.version == AMOSCLIMB_VERSION) return;
+  throw Error(located(dir, 0,
+                      "holds another experiment (" + m.experiment + ", hash " + m.config_hash +
+                          "); choose another --out or remove it"));
 }
 
 // records made with another configuration (or program version) must not be mixed in
@@ -201,16 +227,20 @@ void write_meta(const SweepContext& ctx, const std::string& dir) {
 
 void write_atomically(const std::string& path, const std::string& text) {
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    out << text;
-    out.flush();
-    if (!out) {
-      fs::remove(tmp);
-      throw Error(located(path, 0, "cannot write the file"));
-    }
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error(located(path, 0, "cannot write the file"));
+  size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n <= 0) break;
+    written += static_cast<size_t>(n);
   }
-  fs::rename(tmp, path);
+  const bool ok = written == text.size() && ::fsync(fd) == 0;
+  ::close(fd);
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    ::unlink(tmp.c_str());
+    throw Error(located(path, 0, "cannot write the file"));
+  }
 }
 
 std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
@@ -223,16 +253,10 @@ std::string experiment_hash(const Experiment& e) {
   return experiment_hash(e, read_text(e.scenario), read_text(s.robot.urdf));
 }
 
-int run_sweep(const Experiment& e, const SweepOptions& o) {
-  const std::string scenario_text = read_text(e.scenario);
-  // check the scenario (and its urdf) before any worker starts or anything is written
-  const Scenario probe = parse_scenario(scenario_text, e.scenario, e.overrides);
-  SweepContext ctx{e, scenario_text, load_urdf(probe.robot.urdf), ""};
-  ctx.hash = experiment_hash(e, scenario_text, read_text(probe.robot.urdf));
-  prepare_dir(o.out_dir);
-  if (o.resume) check_resumable(o.out_dir, ctx.hash);
-  write_meta(ctx, o.out_dir);
-  const auto todo = pending_trials(e, o);
+namespace {
+
+// the worker pool: at most `jobs` forked workers, one trial each
+void run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo, const SweepOptions& o) {
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(static_cast<int>(todo.size()), o.progress);
   std::map<pid_t, TrialSpec> running;
@@ -263,6 +287,43 @@ int run_sweep(const Experiment& e, const SweepOptions& o) {
     }
     progress.done(spec, outcome_of(path));
   }
+}
+
+// checks the scenario (and its urdf) before any worker starts or anything is written
+SweepContext make_context(const Experiment& e) {
+  const std::string scenario_text = read_text(e.scenario);
+  const Scenario probe = parse_scenario(scenario_text, e.scenario, e.overrides);
+  SweepContext ctx{e, scenario_text, load_urdf(probe.robot.urdf), ""};
+  ctx.hash = experiment_hash(e, scenario_text, read_text(probe.robot.urdf));
+  return ctx;
+}
+
+// refuses a foreign or busy directory, then readies it; the lock lives as long as the result
+std::unique_ptr<DirLock> open_dir(const SweepContext& ctx, const SweepOptions& o) {
+  if (o.refuse_foreign) check_foreign(o.out_dir, ctx.hash);
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) throw Error(located(o.out_dir, 0, "cannot make the output directory"));
+  auto lock = std::make_unique<DirLock>(o.out_dir);
+  prepare_dir(o.out_dir);
+  if (o.resume) check_resumable(o.out_dir, ctx.hash);
+  write_meta(ctx, o.out_dir);
+  return lock;
+}
+
+}  // namespace
+
+void run_trials(const Experiment& e, const std::vector<TrialSpec>& specs, const SweepOptions& o) {
+  const SweepContext ctx = make_context(e);
+  const auto lock = open_dir(ctx, o);
+  run_pool(ctx, pending_trials(specs, o), o);
+}
+
+int run_sweep(const Experiment& e, const SweepOptions& o) {
+  const SweepContext ctx = make_context(e);
+  const auto lock = open_dir(ctx, o);
+  const auto todo = pending_trials(expand_trials(e), o);
+  run_pool(ctx, todo, o);
   return static_cast<int>(todo.size());
 }
 

@@ -101,9 +101,20 @@ std::vector<std::string> trace_columns(const Scenario& s) {
   return c;
 }
 
-TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
+RobotModel scaled_model(const RobotModel& model, const ScaleConfig& scale) {
+  RobotModel m = model;
+  for (auto& l : m.links) {
+    l.mass *= scale.mass;
+    l.inertia *= scale.mass;
+  }
+  for (auto& j : m.joints) j.effort *= scale.effort;
+  return m;
+}
+
+TrialResult run_trial(const RobotModel& nominal, const Scenario& scenario, std::uint64_t seed,
                       const TrialHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
+  const RobotModel model = scaled_model(nominal, scenario.scale);
   World::seed_solver(seed);
   SensorSuite sensors(model, scenario.sensors, seed);
   const JointLayout& layout = sensors.layout();
@@ -119,10 +130,12 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       static_cast<int>(std::lround(1.0 / (scenario.controller.rate_hz * scenario.world.dt)));
   const long total = std::lround(scenario.duration / scenario.world.dt);
   std::vector<double> row;
-  std::vector<double> targets(model.joints.size(), 0.0);
   const double frame_interval =
       hooks.frame_interval_s > 0 ? hooks.frame_interval_s : scenario.world.dt;
   FrameClock frames{hooks, frame_interval, std::lround(scenario.duration / frame_interval)};
+  // commands wait latency_steps control steps before they act (a ring of past targets)
+  std::vector<std::vector<double>> pending(scenario.controller.latency_steps + 1, angles);
+  long control_step = 0;
   long step = 0;
   using clock = std::chrono::steady_clock;
   double sensors_s = 0.0, controller_s = 0.0, observer_s = 0.0;
@@ -132,8 +145,9 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       const SensorFrame f = sensors.read(world);
       const auto t1 = clock::now();
       const MotorCommand cmd = controller->step(f);
-      to_model_order(cmd, layout, targets);
-      world.set_targets(targets);
+      const size_t slot = control_step++ % pending.size();
+      to_model_order(cmd, layout, pending[slot]);
+      world.set_targets(pending[(slot + 1) % pending.size()]);
       sensors_s += std::chrono::duration<double>(t1 - t0).count();
       controller_s += std::chrono::duration<double>(clock::now() - t1).count();
       obs.on_control(world, f);

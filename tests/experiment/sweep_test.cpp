@@ -252,7 +252,7 @@ TEST_F(SweepInputTest, ZeroTrialsAreRefusedWithTheirLine) {
   const std::string e = experiment_with("trials: 2", "trials: 0");
   const std::string err = refused(e, path("out"));
   EXPECT_NE(err.find(e + ":4:"), std::string::npos) << err;
-  EXPECT_NE(err.find("'trials' must be at least 1"), std::string::npos) << err;
+  EXPECT_NE(err.find("'trials' must be 1..100000"), std::string::npos) << err;
 }
 
 TEST_F(SweepInputTest, MissingScenarioFileIsRefused) {
@@ -278,7 +278,7 @@ TEST_F(SweepInputTest, OutputUnderARegularFileIsRefused) {
   test::write_file(path("a_file"), "");
   const std::string err = refused(e, path("a_file/out"));
   EXPECT_NE(err.find(path("a_file/out")), std::string::npos) << err;
-  EXPECT_NE(err.find("cannot write to the output directory"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot make the output directory"), std::string::npos) << err;
   const std::string dev_null = refused(e, "/dev/null/out");
   EXPECT_NE(dev_null.find("/dev/null/out"), std::string::npos) << dev_null;
 }
@@ -306,13 +306,14 @@ class CheckTest : public SweepTest {
  protected:
   std::string summary(int successes, int trials) const {
     const std::string file = path("summary_" + std::to_string(successes) + ".json");
-    test::write_file(
-        file,
-        "{\n  \"experiment\": \"hand\",\n  \"config_hash\": \"0\",\n  \"heights\": [\n"
-        "    {\"height_m\": 0.13, \"trials\": " +
-            std::to_string(trials) + ", \"successes\": " + std::to_string(successes) +
-            ", \"rate\": 0.5, \"wilson95\": [0.0, 1.0], \"outcomes\": {}, \"paper_rate\": 1.0}\n"
-            "  ]\n}\n");
+    test::write_file(file,
+                     "{\"schema_version\": 2, \"experiment\": \"hand\", \"config_hash\": \"0\",\n"
+                     " \"keys\": [\"world.step_obstacle.height\"], \"cells\": [\n"
+                     "  {\"values\": {\"world.step_obstacle.height\": 0.13}, \"trials\": " +
+                         std::to_string(trials) + ", \"successes\": " + std::to_string(successes) +
+                         ", \"rate\": 0.5, \"wilson95\": [0.0, 1.0], \"outcomes\": {\"climbed\": " +
+                         std::to_string(successes) +
+                         ", \"stuck\": " + std::to_string(trials - successes) + "}}\n ]}\n");
     return file;
   }
 

@@ -18,6 +18,7 @@ enum class ControllerType { kStand, kClimbing };
 struct ControllerConfig {
   ControllerType type = ControllerType::kClimbing;
   double rate_hz = 20.0;  // control loop rate [Hz]
+  int latency_steps = 0;  // control steps between a sensor reading and its command acting
   LocomotionConfig nlc;
   UsPreprocessingConfig us_preprocessing;
   BjcConfig bjc;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "amosclimb/control/controller.hpp"
+#include "amosclimb/model/robot_model.hpp"
 #include "amosclimb/sensors/sensor_suite.hpp"
 #include "amosclimb/world/config.hpp"
 
@@ -34,6 +35,17 @@ struct OutcomeConfig {
   double stuck_progress_m = 0.02;  // progress of the trunk x that counts
 };
 
+// scale factors on nominal quantities (domain randomisation and robustness studies)
+struct ScaleConfig {
+  double mass = 1.0;               // every link's mass and inertia [-]
+  double effort = 1.0;             // every joint's effort (stall torque) [-]
+  double foot_friction = 1.0;      // world.contact.friction [-]
+  double step_friction = 1.0;      // the step's and every obstacle's friction [-]
+  double body_friction = 1.0;      // world.contact.body_friction [-]
+  double contact_stiffness = 1.0;  // world.contact.stiffness [-]
+  double sensor_noise = 1.0;       // sensors.noise [-]
+};
+
 struct Scenario {
   std::string source;  // the yaml file
   std::string name;
@@ -46,6 +58,8 @@ struct Scenario {
   SensorsConfig sensors;
   ControllerConfig controller;
   OutcomeConfig outcome;
+  ScaleConfig
+      scale;  // friction, stiffness and noise are applied at load; mass, effort in the trial
   std::string canonical;  // the resolved yaml text, for the config hash
 };
 
@@ -54,6 +68,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 // the same from text already read (path names the file in errors and resolves the urdf)
 Scenario parse_scenario(const std::string& text, const std::string& path,
                         const std::vector<std::string>& overrides = {});
+
+// the scenario as yaml with every default filled in (what a trial runs with)
+std::string effective_scenario_yaml(const std::string& path,
+                                    const std::vector<std::string>& overrides = {});
+// every scenario key with its type, unit, default and meaning, as a markdown table; the
+// defaults are those of the given scenario (the built-in ones when it is empty)
+std::string scenario_reference_markdown(const std::string& path = "");
+
+// the model with the scenario's mass and effort scales applied
+RobotModel scaled_model(const RobotModel& model, const ScaleConfig& scale);
 
 // the boxes a scenario puts into the world (obstacles plus the step)
 std::vector<BoxObstacle> scenario_boxes(const Scenario& s);

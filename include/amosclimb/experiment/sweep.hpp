@@ -7,6 +7,7 @@
 
 #include "amosclimb/experiment/experiment.hpp"
 #include "amosclimb/experiment/outcome.hpp"
+#include "amosclimb/experiment/results.hpp"
 
 namespace amosclimb {
 
@@ -21,47 +22,7 @@ struct SweepOptions {
   bool resume = false;
   Shard shard;
   bool progress = true;
-};
-
-// one finished trial as stored in DIR/trials/ID.json
-struct TrialRecord {
-  std::string id;
-  int index = 0;
-  double height_m = 0.0;
-  int trial = 0;
-  std::uint64_t seed = 0;
-  Outcome outcome = Outcome::kTimeout;
-  std::string message;
-  double time_to_climb_s = -1.0;
-  double max_pitch_deg = 0.0;
-  double max_backbone_deg = 0.0;
-  double com_elevation_m = 0.0;
-  double max_torque_ratio = 0.0;
-  std::string max_torque_joint;
-  double max_stop_torque_ratio = 0.0;
-  double sim_time_s = 0.0;
-  double wall_time_s = 0.0;
-  double real_time_factor = 0.0;
-  std::vector<double> final_pose;
-  std::vector<std::string> overrides;
-  std::string config_hash;
-  std::string version;
-};
-
-struct HeightSummary {
-  double height_m = 0.0;
-  int trials = 0;
-  int successes = 0;
-  double rate = 0.0;
-  double wilson_lo = 0.0, wilson_hi = 1.0;
-  std::map<std::string, int> outcomes;
-  double paper_rate = 1.0;
-};
-
-struct SweepSummary {
-  std::string experiment;
-  std::string config_hash;
-  std::vector<HeightSummary> heights;
+  bool refuse_foreign = true;  // refuse an --out that holds another experiment
 };
 
 // the hash of everything that decides a trial: experiment, scenario and urdf texts
@@ -72,23 +33,14 @@ std::string experiment_hash(const Experiment& e);
 
 // runs the experiment's share of trials; returns the number of trials that ran now
 int run_sweep(const Experiment& e, const SweepOptions& o);
+// runs the given trials into o.out_dir (the worker pool of run_sweep, for adaptive searches)
+void run_trials(const Experiment& e, const std::vector<TrialSpec>& specs, const SweepOptions& o);
 
 // the shard from --shard or the scheduler's array variables (slurm, kubernetes, aws batch)
 Shard shard_from_environment(int explicit_count);
 Shard parse_shard(const std::string& text);
 
 std::vector<TrialRecord> read_records(const std::vector<std::string>& dirs);
-SweepSummary summarize(const std::vector<TrialRecord>& records, const std::string& experiment,
-                       const std::string& hash);
-// writes DIR/summary.json and DIR/summary.csv atomically
-void write_summary(const SweepSummary& s, const std::string& dir);
-std::string summary_table(const SweepSummary& s);
-SweepSummary read_summary(const std::string& path);
-
-// json for records (json/records.cpp)
-std::string record_to_json(const TrialRecord& r);
-TrialRecord record_from_json(const std::string& text, const std::string& source);
-std::string summary_to_json(const SweepSummary& s);
 
 // DIR/sweep.json: what a sweep directory was made from
 struct SweepMeta {
@@ -99,8 +51,5 @@ struct SweepMeta {
 };
 SweepMeta read_sweep_meta(const std::string& dir);
 std::string sweep_meta_to_json(const SweepMeta& m);
-
-// writes text to path through path.tmp and a rename
-void write_atomically(const std::string& path, const std::string& text);
 
 }  // namespace amosclimb

@@ -1,33 +1,194 @@
-// trial records and summaries as json (nlohmann-json lives in this folder only).
+// trial records, summaries and their csv tables (nlohmann-json lives in this folder only).
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/sweep.hpp"
+#include "result_json.hpp"
 
 namespace amosclimb {
+namespace {
 
-std::string record_to_json(const TrialRecord& r) {
-  nlohmann::json j;
-  j["id"] = r.id;
-  j["index"] = r.index;
-  j["height_m"] = r.height_m;
-  j["trial"] = r.trial;
-  j["seed"] = r.seed;
+using nlohmann::json;
+
+json text_or_null(const std::string& s) {
+  return s.empty() ? json(nullptr) : json(s);
+}
+
+std::string text_of(const json& j, const char* key) {
+  return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+}
+
+double number_of(const json& j, const char* key, double fallback = 0.0) {
+  return j.contains(key) && j[key].is_number() ? j[key].get<double>() : fallback;
+}
+
+// a value as json: numbers and booleans typed, anything else a string
+json typed(const std::string& v) {
+  if (v == "true") return true;
+  if (v == "false") return false;
+  char* end = nullptr;
+  const double d = std::strtod(v.c_str(), &end);
+  if (!v.empty() && *end == '\0' && canonical_value(v) == v && std::isfinite(d)) return d;
+  return v;
+}
+
+std::string untyped(const json& v) {
+  if (v.is_string()) return v.get<std::string>();
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number()) return number_text(v.get<double>());
+  throw Error("a cell value must be a number, a boolean or a string");
+}
+
+json values_json(const Values& values) {
+  json j = json::object();
+  for (const auto& [k, v] : values) j[k] = typed(v);
+  return j;
+}
+
+// ordered: json objects sort their keys, the values keep the order they were written in
+Values values_from(const json& j, const std::vector<std::string>& order) {
+  Values out;
+  for (const auto& k : order) {
+    if (j.contains(k)) out.emplace_back(k, untyped(j[k]));
+  }
+  for (const auto& [k, v] : j.items()) {
+    if (std::find(order.begin(), order.end(), k) == order.end()) out.emplace_back(k, untyped(v));
+  }
+  return out;
+}
+
+json pairs_json(const Values& values) {
+  json j = json::array();
+  for (const auto& [k, v] : values) j.push_back({k, typed(v)});
+  return j;
+}
+
+Values pairs_from(const json& j) {
+  Values out;
+  for (const auto& p : j) out.emplace_back(p.at(0).get<std::string>(), untyped(p.at(1)));
+  return out;
+}
+
+// csv text of one json scalar; null stays "null"
+std::string csv_cell(const json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return v.get<bool>() ? "true" : "false";
+  if (v.is_number_integer() || v.is_number_unsigned()) return v.dump();
+  if (v.is_number()) return number_text(v.get<double>());
+  std::string s = v.is_string() ? v.get<std::string>() : v.dump();
+  if (s.find_first_of(",\"\n") == std::string::npos) return s;
+  std::string quoted = "\"";
+  for (char c : s) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+// a record as one flat row of named columns
+void flatten(const json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, json>>& row) {
+  for (const auto& [k, v] : j.items()) {
+    const std::string name = prefix.empty() ? k : prefix + "." + k;
+    if (v.is_object()) {
+      flatten(v, name, row);
+    } else if (v.is_array()) {
+      for (size_t i = 0; i < v.size(); ++i) row.emplace_back(name + "." + std::to_string(i), v[i]);
+    } else {
+      row.emplace_back(name, v);
+    }
+  }
+}
+
+}  // namespace
+
+json result_to_json(const TrialResult& r) {
+  json j;
   j["outcome"] = to_string(r.outcome);
-  j["message"] = r.message;
-  j["time_to_climb_s"] = r.time_to_climb_s;
-  j["max_pitch_deg"] = r.max_pitch_deg;
-  j["max_backbone_deg"] = r.max_backbone_deg;
-  j["com_elevation_m"] = r.com_elevation_m;
-  j["max_torque_ratio"] = r.max_torque_ratio;
-  j["max_torque_joint"] = r.max_torque_joint;
-  j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
+  j["message"] = text_or_null(r.message);
+  j["seed"] = r.seed;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor;
+  j["steps"] = r.steps;
+  j["max_torque_ratio"] = r.max_torque_ratio;
+  j["max_torque_joint"] = text_or_null(r.max_torque_joint);
+  j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
+  j["max_stop_torque_joint"] = text_or_null(r.max_stop_torque_joint);
+  j["trunk_height_m"] = r.trunk_height_m;
+  j["trunk_height_drift_m"] = r.trunk_height_drift_m;
+  j["max_foot_sink_m"] = r.max_foot_sink_m;
+  j["trunk_touched_ground"] = r.trunk_touched_ground;
+  j["all_feet_contact_fraction"] = r.all_feet_contact_fraction;
+  j["distance_m"] = r.distance_m;
+  j["lateral_drift_m"] = r.lateral_drift_m;
+  j["heading_change_deg"] = r.heading_change_deg;
+  j["mean_speed_mps"] = r.mean_speed_mps;
+  j["time_to_climb_s"] = r.time_to_climb_s >= 0 ? json(r.time_to_climb_s) : json(nullptr);
+  j["max_pitch_deg"] = r.max_pitch_deg;
+  j["max_body_angle_deg"] = r.max_body_angle_deg;
+  j["max_backbone_deg"] = r.max_backbone_deg;
+  j["com_elevation_m"] = r.com_elevation_m;
   j["final_pose"] = r.final_pose;
+  j["profile_s"] = {{"collision", r.profile_collision_s},
+                    {"solver", r.profile_solver_s},
+                    {"sensors", r.profile_sensors_s},
+                    {"controller", r.profile_controller_s},
+                    {"observer", r.profile_observer_s}};
+  return j;
+}
+
+TrialResult result_from_json(const json& j) {
+  TrialResult r;
+  if (!outcome_from_string(j.at("outcome").get<std::string>(), r.outcome))
+    throw Error("unknown outcome '" + j.at("outcome").get<std::string>() + "'");
+  r.message = text_of(j, "message");
+  r.seed = j.value("seed", std::uint64_t{0});
+  r.sim_time_s = number_of(j, "sim_time_s");
+  r.wall_time_s = number_of(j, "wall_time_s");
+  r.real_time_factor = number_of(j, "real_time_factor");
+  r.steps = j.value("steps", 0L);
+  r.max_torque_ratio = number_of(j, "max_torque_ratio");
+  r.max_torque_joint = text_of(j, "max_torque_joint");
+  r.max_stop_torque_ratio = number_of(j, "max_stop_torque_ratio");
+  r.max_stop_torque_joint = text_of(j, "max_stop_torque_joint");
+  r.trunk_height_m = number_of(j, "trunk_height_m");
+  r.trunk_height_drift_m = number_of(j, "trunk_height_drift_m");
+  r.max_foot_sink_m = number_of(j, "max_foot_sink_m");
+  r.trunk_touched_ground = j.value("trunk_touched_ground", false);
+  r.all_feet_contact_fraction = number_of(j, "all_feet_contact_fraction");
+  r.distance_m = number_of(j, "distance_m");
+  r.lateral_drift_m = number_of(j, "lateral_drift_m");
+  r.heading_change_deg = number_of(j, "heading_change_deg");
+  r.mean_speed_mps = number_of(j, "mean_speed_mps");
+  r.time_to_climb_s = number_of(j, "time_to_climb_s", -1.0);
+  r.max_pitch_deg = number_of(j, "max_pitch_deg");
+  r.max_body_angle_deg = number_of(j, "max_body_angle_deg");
+  r.max_backbone_deg = number_of(j, "max_backbone_deg");
+  r.com_elevation_m = number_of(j, "com_elevation_m");
+  r.final_pose = j.value("final_pose", std::vector<double>{});
+  if (j.contains("profile_s")) {
+    const json& p = j["profile_s"];
+    r.profile_collision_s = number_of(p, "collision");
+    r.profile_solver_s = number_of(p, "solver");
+    r.profile_sensors_s = number_of(p, "sensors");
+    r.profile_controller_s = number_of(p, "controller");
+    r.profile_observer_s = number_of(p, "observer");
+  }
+  return r;
+}
+
+std::string record_to_json(const TrialRecord& r) {
+  json j = result_to_json(r.result);
+  j["id"] = r.id;
+  j["index"] = r.index;
+  j["trial"] = r.trial;
+  j["seed"] = r.seed;
+  j["cell"] = pairs_json(r.cell);
+  j["drawn"] = pairs_json(r.drawn);
+  j["height_m"] = r.height_m ? json(*r.height_m) : json(nullptr);
   j["overrides"] = r.overrides;
   j["config_hash"] = r.config_hash;
   j["version"] = r.version;
@@ -36,60 +197,133 @@ std::string record_to_json(const TrialRecord& r) {
 
 TrialRecord record_from_json(const std::string& text, const std::string& source) {
   try {
-    const auto j = nlohmann::json::parse(text);
+    const auto j = json::parse(text);
     TrialRecord r;
     r.id = j.at("id").get<std::string>();
     r.index = j.at("index").get<int>();
-    r.height_m = j.at("height_m").get<double>();
     r.trial = j.at("trial").get<int>();
     r.seed = j.at("seed").get<std::uint64_t>();
-    if (!outcome_from_string(j.at("outcome").get<std::string>(), r.outcome)) {
-      throw Error(
-          located(source, 0, "unknown outcome '" + j.at("outcome").get<std::string>() + "'"));
-    }
-    r.message = j.value("message", "");
-    r.time_to_climb_s = j.value("time_to_climb_s", -1.0);
-    r.max_pitch_deg = j.value("max_pitch_deg", 0.0);
-    r.max_backbone_deg = j.value("max_backbone_deg", 0.0);
-    r.com_elevation_m = j.value("com_elevation_m", 0.0);
-    r.max_torque_ratio = j.value("max_torque_ratio", 0.0);
-    r.max_torque_joint = j.value("max_torque_joint", "");
-    r.max_stop_torque_ratio = j.value("max_stop_torque_ratio", 0.0);
-    r.sim_time_s = j.value("sim_time_s", 0.0);
-    r.wall_time_s = j.value("wall_time_s", 0.0);
-    r.real_time_factor = j.value("real_time_factor", 0.0);
-    r.final_pose = j.value("final_pose", std::vector<double>{});
+    r.cell = pairs_from(j.at("cell"));
+    r.drawn = pairs_from(j.value("drawn", json::array()));
+    if (j.contains("height_m") && j["height_m"].is_number())
+      r.height_m = j["height_m"].get<double>();
+    r.result = result_from_json(j);
     r.overrides = j.value("overrides", std::vector<std::string>{});
     r.config_hash = j.value("config_hash", "");
     r.version = j.value("version", "");
     return r;
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const json::exception& e) {
+    throw Error(located(source, 0, std::string("bad trial record: ") + e.what()));
+  } catch (const Error& e) {
     throw Error(located(source, 0, std::string("bad trial record: ") + e.what()));
   }
 }
 
 std::string summary_to_json(const SweepSummary& s) {
-  nlohmann::json j;
+  json j;
+  j["schema_version"] = s.schema_version;
   j["experiment"] = s.experiment;
   j["config_hash"] = s.config_hash;
-  j["heights"] = nlohmann::json::array();
-  for (const auto& h : s.heights) {
-    j["heights"].push_back({{"height_m", h.height_m},
-                            {"trials", h.trials},
-                            {"successes", h.successes},
-                            {"rate", h.rate},
-                            {"wilson95", {h.wilson_lo, h.wilson_hi}},
-                            {"outcomes", h.outcomes},
-                            {"paper_rate", h.paper_rate}});
+  j["keys"] = s.keys;
+  j["reference"] = text_or_null(s.reference_label);
+  j["cells"] = json::array();
+  for (const auto& c : s.cells) {
+    json t = nullptr;
+    if (c.time_to_climb_s)
+      t = {{"median", c.time_to_climb_s->median},
+           {"q1", c.time_to_climb_s->q1},
+           {"q3", c.time_to_climb_s->q3}};
+    json ref = nullptr;
+    if (c.reference) ref = {{"successes", c.reference->successes}, {"trials", c.reference->trials}};
+    j["cells"].push_back({{"values", values_json(c.values)},
+                          {"trials", c.trials},
+                          {"successes", c.successes},
+                          {"rate", c.rate},
+                          {"wilson95", {c.wilson_lo, c.wilson_hi}},
+                          {"outcomes", c.outcomes},
+                          {"time_to_climb_s", t},
+                          {"reference", ref}});
   }
   return j.dump(2) + "\n";
 }
 
+SweepSummary read_summary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(located(path, 0, "cannot open the summary file"));
+  try {
+    const auto j = json::parse(in);
+    SweepSummary s;
+    s.schema_version = j.value("schema_version", 1);
+    if (s.schema_version != kSummarySchemaVersion)
+      throw Error(located(path, 0,
+                          "summary schema version " + std::to_string(s.schema_version) +
+                              " (this program reads " + std::to_string(kSummarySchemaVersion) +
+                              ")"));
+    s.experiment = j.value("experiment", "");
+    s.config_hash = j.value("config_hash", "");
+    s.keys = j.value("keys", std::vector<std::string>{});
+    if (j.contains("reference") && j["reference"].is_string()) s.reference_label = j["reference"];
+    for (const auto& c : j.at("cells")) {
+      CellSummary cs;
+      cs.values = values_from(c.at("values"), s.keys);
+      cs.trials = c.at("trials").get<int>();
+      cs.successes = c.at("successes").get<int>();
+      cs.rate = c.at("rate").get<double>();
+      cs.wilson_lo = c.at("wilson95").at(0).get<double>();
+      cs.wilson_hi = c.at("wilson95").at(1).get<double>();
+      cs.outcomes = c.at("outcomes").get<std::map<std::string, int>>();
+      if (c.contains("time_to_climb_s") && c["time_to_climb_s"].is_object()) {
+        const auto& t = c["time_to_climb_s"];
+        cs.time_to_climb_s = Quartiles{t.at("q1"), t.at("median"), t.at("q3")};
+      }
+      if (c.contains("reference") && c["reference"].is_object())
+        cs.reference =
+            ReferencePoint{0.0, c["reference"].at("successes"), c["reference"].at("trials")};
+      s.cells.push_back(cs);
+    }
+    return s;
+  } catch (const json::exception& e) {
+    throw Error(located(path, 0, std::string("bad summary: ") + e.what()));
+  }
+}
+
+std::string trials_csv(const std::vector<TrialRecord>& records) {
+  std::vector<std::vector<std::pair<std::string, json>>> rows;
+  std::vector<std::string> columns;
+  std::set<std::string> seen;
+  for (const auto& r : records) {
+    json j = json::parse(record_to_json(r));
+    std::vector<std::pair<std::string, json>> row;
+    row.emplace_back("id", j["id"]);
+    for (const auto& [k, v] : r.cell) row.emplace_back("cell." + k, typed(v));
+    for (const auto& [k, v] : r.drawn) row.emplace_back("drawn." + k, typed(v));
+    for (const char* k : {"id", "cell", "drawn", "overrides"}) j.erase(k);
+    flatten(j, "", row);
+    for (const auto& [name, v] : row) {
+      if (seen.insert(name).second) columns.push_back(name);
+    }
+    rows.push_back(std::move(row));
+  }
+  std::ostringstream o;
+  for (size_t i = 0; i < columns.size(); ++i) o << (i ? "," : "") << columns[i];
+  o << "\n";
+  for (const auto& row : rows) {
+    std::map<std::string, const json*> by_name;
+    for (const auto& [name, v] : row) by_name[name] = &v;
+    for (size_t i = 0; i < columns.size(); ++i) {
+      const auto it = by_name.find(columns[i]);
+      o << (i ? "," : "") << (it == by_name.end() ? "null" : csv_cell(*it->second));
+    }
+    o << "\n";
+  }
+  return o.str();
+}
+
 std::string sweep_meta_to_json(const SweepMeta& m) {
-  const nlohmann::json j{{"experiment", m.experiment},
-                         {"scenario", m.scenario},
-                         {"config_hash", m.config_hash},
-                         {"version", m.version}};
+  const json j{{"experiment", m.experiment},
+               {"scenario", m.scenario},
+               {"config_hash", m.config_hash},
+               {"version", m.version}};
   return j.dump(2) + "\n";
 }
 
@@ -99,37 +333,11 @@ SweepMeta read_sweep_meta(const std::string& dir) {
   if (!in)
     throw Error(located(path, 0, "cannot open the sweep description (is this a sweep directory?)"));
   try {
-    const auto j = nlohmann::json::parse(in);
+    const auto j = json::parse(in);
     return SweepMeta{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),
                      j.at("config_hash").get<std::string>(), j.value("version", "")};
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const json::exception& e) {
     throw Error(located(path, 0, std::string("bad sweep description: ") + e.what()));
-  }
-}
-
-SweepSummary read_summary(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the summary file"));
-  try {
-    const auto j = nlohmann::json::parse(in);
-    SweepSummary s;
-    s.experiment = j.value("experiment", "");
-    s.config_hash = j.value("config_hash", "");
-    for (const auto& h : j.at("heights")) {
-      HeightSummary hs;
-      hs.height_m = h.at("height_m").get<double>();
-      hs.trials = h.at("trials").get<int>();
-      hs.successes = h.at("successes").get<int>();
-      hs.rate = h.at("rate").get<double>();
-      hs.wilson_lo = h.at("wilson95").at(0).get<double>();
-      hs.wilson_hi = h.at("wilson95").at(1).get<double>();
-      hs.outcomes = h.at("outcomes").get<std::map<std::string, int>>();
-      hs.paper_rate = h.value("paper_rate", 1.0);
-      s.heights.push_back(hs);
-    }
-    return s;
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(located(path, 0, std::string("bad summary: ") + e.what()));
   }
 }
 

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "result_json.hpp"
+
 namespace amosclimb {
 namespace {
 
@@ -16,6 +18,8 @@ std::vector<std::string> leg_names(const RobotModel& model) {
   return legs;
 }
 
+}  // namespace
+
 double mean_leg_length(const RobotModel& model) {
   const auto legs = leg_names(model);
   double sum = 0.0;
@@ -23,7 +27,32 @@ double mean_leg_length(const RobotModel& model) {
   return legs.empty() ? 0.0 : sum / legs.size();
 }
 
-}  // namespace
+std::string limit_result_json(const LimitResult& r, double leg_length_m) {
+  nlohmann::json j;
+  j["trials"] = r.trials;
+  j["rounds"] = r.rounds;
+  j["converged"] = r.converged;
+  j["note"] = r.note;
+  j["leg_length_m"] = leg_length_m;
+  j["fit"] = {{"valid", r.fit.valid},
+              {"centre_m", r.fit.centre_m},
+              {"b0", r.fit.b0},
+              {"b1_per_cm", r.fit.b1},
+              {"cov", {r.fit.cov00, r.fit.cov01, r.fit.cov11}}};
+  j["estimates"] = nlohmann::json::array();
+  for (const auto& e : r.estimates) {
+    j["estimates"].push_back({{"target", e.target},
+                              {"height_m", e.height_m},
+                              {"ci95_m", {e.interval.lo, e.interval.hi}},
+                              {"percent_of_leg_length", 100 * e.height_m / leg_length_m}});
+  }
+  j["counts"] = nlohmann::json::array();
+  for (const auto& c : r.counts) {
+    j["counts"].push_back(
+        {{"height_m", c.height_m}, {"successes", c.successes}, {"trials", c.trials}});
+  }
+  return j.dump(2) + "\n";
+}
 
 std::string model_summary_json(const RobotModel& model) {
   nlohmann::json j;
@@ -69,39 +98,8 @@ std::string model_summary_text(const RobotModel& model) {
 }
 
 std::string trial_result_json(const TrialResult& r, const std::string& scenario_name) {
-  nlohmann::json j;
+  nlohmann::json j = result_to_json(r);
   j["scenario"] = scenario_name;
-  j["outcome"] = to_string(r.outcome);
-  if (!r.message.empty()) j["message"] = r.message;
-  j["seed"] = r.seed;
-  j["sim_time_s"] = r.sim_time_s;
-  j["wall_time_s"] = r.wall_time_s;
-  j["real_time_factor"] = r.real_time_factor;
-  j["steps"] = r.steps;
-  j["max_torque_ratio"] = r.max_torque_ratio;
-  j["max_torque_joint"] = r.max_torque_joint;
-  j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
-  j["max_stop_torque_joint"] = r.max_stop_torque_joint;
-  j["trunk_height_m"] = r.trunk_height_m;
-  j["trunk_height_drift_m"] = r.trunk_height_drift_m;
-  j["max_foot_sink_m"] = r.max_foot_sink_m;
-  j["trunk_touched_ground"] = r.trunk_touched_ground;
-  j["all_feet_contact_fraction"] = r.all_feet_contact_fraction;
-  j["distance_m"] = r.distance_m;
-  j["lateral_drift_m"] = r.lateral_drift_m;
-  j["heading_change_deg"] = r.heading_change_deg;
-  j["mean_speed_mps"] = r.mean_speed_mps;
-  j["time_to_climb_s"] = r.time_to_climb_s;
-  j["max_pitch_deg"] = r.max_pitch_deg;
-  j["max_body_angle_deg"] = r.max_body_angle_deg;
-  j["max_backbone_deg"] = r.max_backbone_deg;
-  j["com_elevation_m"] = r.com_elevation_m;
-  j["final_pose"] = r.final_pose;
-  j["profile_s"] = {{"collision", r.profile_collision_s},
-                    {"solver", r.profile_solver_s},
-                    {"sensors", r.profile_sensors_s},
-                    {"controller", r.profile_controller_s},
-                    {"observer", r.profile_observer_s}};
   return j.dump(2);
 }
 

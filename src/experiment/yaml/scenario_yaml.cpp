@@ -1,4 +1,6 @@
 // scenario files: strict yaml into the plain Scenario struct.
+#include "scenario_yaml.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,8 +26,8 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
   return c;
 }
 
-BoxObstacle read_box(const YAML::Node& n, const std::string& file, int index) {
-  StrictMap m(n, file, "world.obstacles[" + std::to_string(index) + "]");
+BoxObstacle read_box(const StrictMap& world, const YAML::Node& n, int index) {
+  StrictMap m = world.child(n, "world.obstacles[" + std::to_string(index) + "]");
   BoxObstacle b;
   b.name = m.text("name", "box" + std::to_string(index));
   b.size = m.vec3("size", b.size);
@@ -63,7 +65,7 @@ void read_world(StrictMap m, Scenario& s) {
   w.cfm = m.positive("cfm", w.cfm);
   w.contact = read_contact(m.map("contact"), w.contact);
   int i = 0;
-  for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(n, m.file(), i++));
+  for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
   if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));
   m.finish();
 }
@@ -176,6 +178,8 @@ void read_controller(StrictMap m, ControllerConfig& c) {
   c.nlc.steer_right = m.number("steer_right", 1.0);
   c.nlc.phase_switch = m.number("phase_switch", 0.0);
   c.nlc.initial_phase = m.number("initial_phase_deg", 0.0) * kDeg;
+  c.latency_steps = m.integer("latency_steps", c.latency_steps);
+  if (c.latency_steps < 0 || c.latency_steps > 20) m.fail("latency_steps", "must be 0..20");
   read_us(m.map("us_preprocessing"), c.us_preprocessing);
   read_bjc(m.map("bjc"), c.bjc);
   StrictMap lrc = m.map("lrc");
@@ -184,6 +188,32 @@ void read_controller(StrictMap m, ControllerConfig& c) {
   lrc.finish();
   read_motors(m.map("motors"), c.motors);
   m.finish();
+}
+
+void read_scale(StrictMap m, ScaleConfig& c) {
+  const auto factor = [&m](const char* key, double& value, bool zero_ok) {
+    value = zero_ok ? m.non_negative(key, value) : m.positive(key, value);
+    if (value > 10) m.fail(key, "must be at most 10");
+  };
+  factor("mass", c.mass, false);
+  factor("effort", c.effort, false);
+  factor("foot_friction", c.foot_friction, true);
+  factor("step_friction", c.step_friction, true);
+  factor("body_friction", c.body_friction, true);
+  factor("contact_stiffness", c.contact_stiffness, false);
+  factor("sensor_noise", c.sensor_noise, true);
+  m.finish();
+}
+
+// the scale factors of a scenario's own quantities (model ones apply in the trial)
+void apply_scale(Scenario& s) {
+  const ScaleConfig& c = s.scale;
+  s.world.contact.friction *= c.foot_friction;
+  s.world.contact.body_friction *= c.body_friction;
+  s.world.contact.stiffness *= c.contact_stiffness;
+  if (s.step) s.step->friction *= c.step_friction;
+  for (auto& b : s.obstacles) b.friction *= c.step_friction;
+  s.sensors.noise *= c.sensor_noise;
 }
 
 void read_outcome(StrictMap m, OutcomeConfig& o) {
@@ -207,11 +237,17 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
 Scenario parse_scenario(const std::string& text, const std::string& path,
                         const std::vector<std::string>& overrides) {
+  return parse_scenario_logged(text, path, overrides, nullptr);
+}
+
+Scenario parse_scenario_logged(const std::string& text, const std::string& path,
+                               const std::vector<std::string>& overrides, KeyLog* log,
+                               YAML::Node* effective) {
   YAML::Node root = parse_yaml_text(text, path);
   apply_overrides(root, overrides);
   Scenario s;
   s.source = path;
-  StrictMap top(root, path, "");
+  StrictMap top(root, std::make_shared<const ReadContext>(ReadContext{path, overrides, log}), "");
   s.name = top.text("name", std::filesystem::path(path).stem().string());
   s.duration = top.positive("duration", s.duration);
   if (s.duration > 1e5) top.fail("duration", "must be at most 100000 s");
@@ -227,7 +263,9 @@ Scenario parse_scenario(const std::string& text, const std::string& path,
   sensors.finish();
   read_controller(top.map("controller"), s.controller);
   read_outcome(top.map("outcome"), s.outcome);
+  read_scale(top.map("scale"), s.scale);
   top.finish();
+  apply_scale(s);
   const double every = 1.0 / (s.controller.rate_hz * s.world.dt);
   if (std::abs(every - std::round(every)) > 1e-6 || every < 1) {
     throw Error(located(path, 0, "controller.rate_hz must divide the physics rate 1/world.dt"));
@@ -235,6 +273,7 @@ Scenario parse_scenario(const std::string& text, const std::string& path,
   YAML::Emitter out;
   out << root;
   s.canonical = out.c_str();
+  if (effective) *effective = root;
   return s;
 }
 
@@ -249,6 +288,52 @@ std::vector<BoxObstacle> scenario_boxes(const Scenario& s) {
     boxes.push_back(b);
   }
   return boxes;
+}
+
+}  // namespace amosclimb
+
+namespace amosclimb {
+namespace {
+
+std::string read_file_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error(located(path, 0, "cannot open the scenario file"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// the smallest scenario: the built-in defaults around a robot
+const char* kMinimalScenario =
+    "robot: {urdf: ../models/amos2/amos2.urdf}\nworld: {step_obstacle: {}}\n";
+
+}  // namespace
+
+std::string effective_scenario_yaml(const std::string& path,
+                                    const std::vector<std::string>& overrides) {
+  KeyLog log;
+  YAML::Node root;
+  parse_scenario_logged(read_file_text(path), path, overrides, &log, &root);
+  fill_defaults(root, log);
+  YAML::Emitter out;
+  out << root;
+  return std::string(out.c_str()) + "\n";
+}
+
+std::string scenario_reference_markdown(const std::string& path) {
+  KeyLog log;
+  const std::string source = path.empty() ? "scenarios/reference.yaml" : path;
+  parse_scenario_logged(path.empty() ? kMinimalScenario : read_file_text(path), source, {}, &log);
+  std::ostringstream o;
+  o << "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& e : log) {
+    if (e.path.find('[') != std::string::npos) continue;
+    const KeyDoc* d = find_key_doc(e.path);
+    o << "| `" << e.path << "` | " << e.type << " | " << (d ? d->unit : "?") << " | `"
+      << (e.given ? e.value : e.fallback) << "` | " << (d ? d->meaning : "(undocumented)")
+      << " |\n";
+  }
+  return o.str();
 }
 
 }  // namespace amosclimb

@@ -1,24 +1,92 @@
 #include "strict_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/experiment.hpp"
 
 namespace amosclimb {
 
+namespace {
+
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// the --set argument that sets `path` or something below it ("" when none)
+std::string set_argument(const ReadContext& c, const std::string& path) {
+  for (auto it = c.sets.rbegin(); it != c.sets.rend(); ++it) {
+    const std::string key = it->substr(0, it->find('='));
+    if (key == path || key.rfind(path + ".", 0) == 0) return *it;
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string yaml_number(double v) {
+  return number_text(v);
+}
+
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path)
-    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+    : StrictMap(node,
+                std::make_shared<const ReadContext>(ReadContext{std::move(file), {}, nullptr}),
+                std::move(path)) {}
+
+StrictMap::StrictMap(const YAML::Node& node, std::shared_ptr<const ReadContext> context,
+                     std::string path)
+    : node_(node), context_(std::move(context)), path_(std::move(path)) {
   if (node_ && !node_.IsNull() && !node_.IsMap()) {
-    throw Error(where(node_) + "error: '" + (path_.empty() ? "document" : path_) +
+    throw Error(where(node_, "") + "error: '" + (path_.empty() ? "document" : path_) +
                 "' must be a mapping");
   }
 }
 
-std::string StrictMap::where(const YAML::Node& n) const {
+std::string StrictMap::location(const YAML::Node& n) const {
   const YAML::Mark m = n.Mark();
-  if (m.line < 0) return file_ + ": ";  // made by --set
-  return file_ + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+  if (m.line < 0) return file() + ": ";
+  return file() + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+}
+
+std::string StrictMap::where(const YAML::Node& n, const std::string& key) const {
+  const std::string set = set_argument(*context_, key.empty() ? path_ : key_path(key));
+  if (!set.empty()) return "--set " + set + ": ";
+  return location(n);
+}
+
+void StrictMap::log(const std::string& key, const char* type, const std::string& fallback,
+                    const std::string& value) const {
+  known_.insert(key);
+  if (!context_->log) return;
+  context_->log->push_back({key_path(key), type, fallback, value, has(key)});
+}
+
+std::string StrictMap::suggestion(const std::string& unknown) const {
+  std::string best;
+  size_t best_distance = std::max<size_t>(2, unknown.size() / 3) + 1;
+  for (const auto& k : known_) {
+    const size_t d = edit_distance(unknown, k);
+    if (d < best_distance) {
+      best = k;
+      best_distance = d;
+    }
+  }
+  return best.empty() ? "" : " (did you mean '" + key_path(best) + "'?)";
 }
 
 std::string StrictMap::key_path(const std::string& key) const {
@@ -27,7 +95,7 @@ std::string StrictMap::key_path(const std::string& key) const {
 
 void StrictMap::fail(const std::string& key, const std::string& message) const {
   const YAML::Node v = has(key) ? node_[key] : node_;
-  throw Error(where(v) + "error: '" + key_path(key) + "' " + message);
+  throw Error(where(v, has(key) ? key : "") + "error: '" + key_path(key) + "' " + message);
 }
 
 bool StrictMap::has(const std::string& key) const {
@@ -40,11 +108,13 @@ YAML::Node StrictMap::value(const std::string& key) const {
 }
 
 double StrictMap::number(const std::string& key, double fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node v = value(key);
-  double d = 0.0;
-  if (!v.IsScalar() || !YAML::convert<double>::decode(v, d)) fail(key, "must be a number");
-  if (!std::isfinite(d)) fail(key, "must be finite");
+  double d = fallback;
+  if (has(key)) {
+    const YAML::Node v = value(key);
+    if (!v.IsScalar() || !YAML::convert<double>::decode(v, d)) fail(key, "must be a number");
+    if (!std::isfinite(d)) fail(key, "must be finite");
+  }
+  log(key, "number", number_text(fallback), number_text(d));
   return d;
 }
 
@@ -61,68 +131,100 @@ double StrictMap::non_negative(const std::string& key, double fallback) const {
 }
 
 int StrictMap::integer(const std::string& key, int fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node v = value(key);
-  int i = 0;
-  if (!v.IsScalar() || !YAML::convert<int>::decode(v, i)) fail(key, "must be an integer");
+  int i = fallback;
+  if (has(key)) {
+    const YAML::Node v = value(key);
+    if (!v.IsScalar() || !YAML::convert<int>::decode(v, i)) fail(key, "must be an integer");
+  }
+  log(key, "integer", std::to_string(fallback), std::to_string(i));
   return i;
 }
 
 bool StrictMap::boolean(const std::string& key, bool fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node v = value(key);
-  bool b = false;
-  if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) fail(key, "must be true or false");
+  bool b = fallback;
+  if (has(key)) {
+    const YAML::Node v = value(key);
+    if (!v.IsScalar() || !YAML::convert<bool>::decode(v, b)) fail(key, "must be true or false");
+  }
+  log(key, "boolean", fallback ? "true" : "false", b ? "true" : "false");
   return b;
 }
 
 std::string StrictMap::text(const std::string& key, const std::string& fallback) const {
-  if (!has(key)) return fallback;
-  const YAML::Node v = value(key);
-  if (!v.IsScalar()) fail(key, "must be a string");
-  return v.Scalar();
+  std::string t = fallback;
+  if (has(key)) {
+    const YAML::Node v = value(key);
+    if (!v.IsScalar()) fail(key, "must be a string");
+    t = v.Scalar();
+  }
+  log(key, "string", fallback, t);
+  return t;
 }
 
 std::string StrictMap::choice(const std::string& key, const std::string& fallback,
                               const std::vector<std::string>& allowed) const {
   const std::string t = text(key, fallback);
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  if (context_->log && !context_->log->empty()) context_->log->back().type = "one of " + list;
   for (const auto& a : allowed) {
     if (a == t) return t;
   }
-  std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
   fail(key, "must be one of " + list + " (got '" + t + "')");
 }
 
 Vec3 StrictMap::vec3(const std::string& key, const Vec3& fallback) const {
-  if (!has(key)) return fallback;
-  const auto v = numbers(key);
-  if (v.size() != 3) fail(key, "must be a list of 3 numbers");
-  return Vec3(v[0], v[1], v[2]);
+  Vec3 out = fallback;
+  if (has(key)) {
+    const auto v = numbers(key);
+    if (v.size() != 3) fail(key, "must be a list of 3 numbers");
+    out = Vec3(v[0], v[1], v[2]);
+    if (context_->log) context_->log->pop_back();  // logged again below as a vector
+  }
+  const auto text = [](const Vec3& x) {
+    return "[" + number_text(x[0]) + ", " + number_text(x[1]) + ", " + number_text(x[2]) + "]";
+  };
+  log(key, "3 numbers", text(fallback), text(out));
+  return out;
 }
 
 std::vector<double> StrictMap::numbers(const std::string& key) const {
   std::vector<double> out;
+  known_.insert(key);
   if (!has(key)) return out;
   const YAML::Node v = value(key);
   if (!v.IsSequence()) fail(key, "must be a list of numbers");
+  std::string text;
   for (const auto& item : v) {
     double d = 0.0;
     if (!item.IsScalar() || !YAML::convert<double>::decode(item, d) || !std::isfinite(d)) {
-      throw Error(where(item) + "error: '" + key_path(key) + "' must hold finite numbers");
+      throw Error(where(item, key) + "error: '" + key_path(key) + "' must hold finite numbers");
     }
     out.push_back(d);
+    text += (text.empty() ? "" : ", ") + number_text(d);
   }
+  log(key, "list of numbers", "[]", "[" + text + "]");
   return out;
 }
 
 StrictMap StrictMap::map(const std::string& key) const {
-  if (!has(key)) return StrictMap(YAML::Node(), file_, key_path(key));
-  return StrictMap(value(key), file_, key_path(key));
+  known_.insert(key);
+  if (!has(key)) return StrictMap(YAML::Node(), context_, key_path(key));
+  return StrictMap(value(key), context_, key_path(key));
+}
+
+StrictMap StrictMap::child(const YAML::Node& node, const std::string& path) const {
+  return StrictMap(node, context_, path);
+}
+
+YAML::Node StrictMap::raw(const std::string& key) const {
+  known_.insert(key);
+  return value(key);
 }
 
 std::vector<YAML::Node> StrictMap::list(const std::string& key) const {
   std::vector<YAML::Node> out;
+  known_.insert(key);
   if (!has(key)) return out;
   const YAML::Node v = value(key);
   if (!v.IsSequence()) fail(key, "must be a list");
@@ -135,7 +237,7 @@ void StrictMap::finish() {
   for (const auto& kv : node_) {
     const std::string k = kv.first.Scalar();
     if (!used_.count(k)) {
-      throw Error(where(kv.first) + "error: unknown key '" + key_path(k) + "'");
+      throw Error(where(kv.first, k) + "error: unknown key '" + key_path(k) + "'" + suggestion(k));
     }
   }
 }
@@ -185,6 +287,26 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides
       chain.push_back(chain.back()[parts[i]]);
     }
     chain.back()[parts.back()] = value;
+  }
+}
+
+}  // namespace amosclimb
+
+namespace amosclimb {
+
+void fill_defaults(YAML::Node& root, const KeyLog& log) {
+  for (const auto& e : log) {
+    if (e.given || e.path.find('[') != std::string::npos) continue;
+    std::vector<std::string> parts;
+    std::stringstream ss(e.path);
+    for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+    std::vector<YAML::Node> chain{root};
+    for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      YAML::Node next = chain.back()[parts[i]];
+      if (!next || next.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      chain.push_back(chain.back()[parts[i]]);
+    }
+    if (!chain.back()[parts.back()]) chain.back()[parts.back()] = YAML::Load(e.value);
   }
 }
 

@@ -1,0 +1,32 @@
+// amosclimb config SCENARIO: the effective scenario with every default filled in, or the
+// reference of every scenario key.
+#include <iostream>
+
+#include "amosclimb/experiment/scenario.hpp"
+#include "commands.hpp"
+
+namespace amosclimb::cli {
+
+Action add_config_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "config", "print the effective scenario (every default filled in) or the key reference");
+  auto scenario = std::make_shared<std::string>();
+  auto sets = std::make_shared<std::vector<std::string>>();
+  auto reference = std::make_shared<bool>(false);
+  cmd->add_option("scenario", *scenario, "the scenario YAML");
+  cmd->add_option("--set", *sets, "override a scenario value: dotted.key=value")
+      ->allow_extra_args(false);
+  cmd->add_flag("--reference", *reference,
+                "print every scenario key with its type, unit, default and meaning (markdown)");
+  return [scenario, sets, reference] {
+    if (*reference) {
+      std::cout << scenario_reference_markdown(*scenario);
+      return 0;
+    }
+    if (scenario->empty()) throw std::runtime_error("config: needs a SCENARIO.yaml or --reference");
+    std::cout << effective_scenario_yaml(*scenario, *sets);
+    return 0;
+  };
+}
+
+}  // namespace amosclimb::cli

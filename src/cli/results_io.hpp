@@ -1,0 +1,19 @@
+#pragma once
+// the end of a sweep, merge or limit run: summary files, the table and the plot.
+#include <string>
+#include <vector>
+
+#include "amosclimb/experiment/experiment.hpp"
+#include "amosclimb/experiment/results.hpp"
+
+namespace amosclimb::cli {
+
+// summarises the records of dirs into out (summary.json, summary.csv, trials.csv), prints the
+// table and draws the success-rate plot
+SweepSummary finish_summary(const std::vector<std::string>& dirs, const std::string& out,
+                            const Experiment& e);
+// runs a plot script of the installed scripts; prints its own error when it fails
+void run_plot(const std::string& script, const std::vector<std::string>& args,
+              const std::string& product);
+
+}  // namespace amosclimb::cli
