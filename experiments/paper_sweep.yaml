@@ -10,3 +10,4 @@ randomize:
   yaw_deg: 3.0             # heading within +-3 deg
   cpg_phase: true          # cpg starts at a random phase
   sensor_noise: 0.02       # uniform noise on every sensor channel (public sim amplitude)
+reference: references/goldschmidt2012.yaml   # the paper's 20/20 per height, shown beside ours

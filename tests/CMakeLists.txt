@@ -35,3 +35,14 @@ add_test(NAME ci_sweep_regression
   COMMAND sh -c "rm -rf ci_sweep && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep.yaml' --out ci_sweep --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/ci_sweep.yaml'"
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(ci_sweep_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
+
+# the install is relocatable: no build or source path compiled in (tests/install/install_test.sh)
+add_test(NAME install_relocatable
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
+                 ${CMAKE_SOURCE_DIR})
+set_tests_properties(install_relocatable PROPERTIES TIMEOUT 120)
+
+# benchmarks: built, never run by ctest (scripts/benchmark.sh and the README name them)
+add_executable(bench_results ${CMAKE_CURRENT_SOURCE_DIR}/bench/results_bench.cpp)
+target_link_libraries(bench_results PRIVATE amosclimb_core)
+amosclimb_warnings(bench_results)

@@ -61,7 +61,8 @@ std::string number_text(double v) {
     std::snprintf(buf, sizeof buf, "%.0f", v);  // whole numbers without an exponent
     return std::string(buf) == "-0" ? "0" : buf;
   }
-  for (int precision = 1; precision <= 17; ++precision) {
+  // %g drops trailing zeros: 15 digits already give 0.13 as "0.13"
+  for (int precision = 15; precision <= 17; ++precision) {
     std::snprintf(buf, sizeof buf, "%.*g", precision, v);
     if (std::strtod(buf, nullptr) == v) break;
   }

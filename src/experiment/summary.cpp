@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <unordered_map>
 
 #include "amosclimb/experiment/results.hpp"
 #include "amosclimb/experiment/stats.hpp"
@@ -47,6 +48,16 @@ CellSummary finish_cell(CellSummary c, std::vector<double> times) {
   c.wilson_hi = w.hi;
   if (!times.empty()) c.time_to_climb_s = quartiles(times);
   return c;
+}
+
+// the same text for the same values, whatever their order
+std::string cell_key(const Values& values) {
+  std::vector<std::string> parts;
+  for (const auto& [k, v] : values) parts.push_back(k + "=" + canonical_value(v));
+  std::sort(parts.begin(), parts.end());
+  std::string key;
+  for (const auto& p : parts) key += p + ";";
+  return key;
 }
 
 int outcome_count(const CellSummary& c, const std::string& k) {
@@ -115,10 +126,11 @@ SweepSummary summarize(const std::vector<TrialRecord>& records, const std::strin
   }
   std::vector<CellSummary> cells;
   std::vector<std::vector<double>> times;
+  std::unordered_map<std::string, size_t> index_of;  // cell key -> position
   for (const auto& r : records) {
-    size_t i = 0;
-    while (i < cells.size() && !same_values(cells[i].values, r.cell)) ++i;
-    if (i == cells.size()) {
+    const auto [it, added] = index_of.emplace(cell_key(r.cell), cells.size());
+    const size_t i = it->second;
+    if (added) {
       cells.emplace_back();
       cells.back().values = r.cell;
       if (e) cells.back().reference = reference_for(r.cell, *e);

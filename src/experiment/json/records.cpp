@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <unordered_map>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/sweep.hpp"
@@ -14,6 +15,7 @@ namespace amosclimb {
 namespace {
 
 using nlohmann::json;
+
 
 json text_or_null(const std::string& s) {
   return s.empty() ? json(nullptr) : json(s);
@@ -180,7 +182,7 @@ TrialResult result_from_json(const json& j) {
   return r;
 }
 
-std::string record_to_json(const TrialRecord& r) {
+json record_json(const TrialRecord& r) {
   json j = result_to_json(r.result);
   j["id"] = r.id;
   j["index"] = r.index;
@@ -192,7 +194,11 @@ std::string record_to_json(const TrialRecord& r) {
   j["overrides"] = r.overrides;
   j["config_hash"] = r.config_hash;
   j["version"] = r.version;
-  return j.dump(1) + "\n";
+  return j;
+}
+
+std::string record_to_json(const TrialRecord& r) {
+  return record_json(r).dump(1) + "\n";
 }
 
 TrialRecord record_from_json(const std::string& text, const std::string& source) {
@@ -287,33 +293,39 @@ SweepSummary read_summary(const std::string& path) {
   }
 }
 
+namespace {
+
+// one trial as named columns: id, the cell, the drawn values, then every result field
+std::vector<std::pair<std::string, json>> trial_row(const TrialRecord& r) {
+  json j = record_json(r);
+  std::vector<std::pair<std::string, json>> row;
+  row.emplace_back("id", j["id"]);
+  for (const auto& [k, v] : r.cell) row.emplace_back("cell." + k, typed(v));
+  for (const auto& [k, v] : r.drawn) row.emplace_back("drawn." + k, typed(v));
+  for (const char* k : {"id", "cell", "drawn", "overrides"}) j.erase(k);
+  flatten(j, "", row);
+  return row;
+}
+
+}  // namespace
+
 std::string trials_csv(const std::vector<TrialRecord>& records) {
-  std::vector<std::vector<std::pair<std::string, json>>> rows;
+  // two passes, one row in memory at a time: the columns first, then the rows
   std::vector<std::string> columns;
-  std::set<std::string> seen;
+  std::unordered_map<std::string, size_t> column_of;
   for (const auto& r : records) {
-    json j = json::parse(record_to_json(r));
-    std::vector<std::pair<std::string, json>> row;
-    row.emplace_back("id", j["id"]);
-    for (const auto& [k, v] : r.cell) row.emplace_back("cell." + k, typed(v));
-    for (const auto& [k, v] : r.drawn) row.emplace_back("drawn." + k, typed(v));
-    for (const char* k : {"id", "cell", "drawn", "overrides"}) j.erase(k);
-    flatten(j, "", row);
-    for (const auto& [name, v] : row) {
-      if (seen.insert(name).second) columns.push_back(name);
+    for (const auto& [name, v] : trial_row(r)) {
+      if (column_of.emplace(name, columns.size()).second) columns.push_back(name);
     }
-    rows.push_back(std::move(row));
   }
   std::ostringstream o;
   for (size_t i = 0; i < columns.size(); ++i) o << (i ? "," : "") << columns[i];
   o << "\n";
-  for (const auto& row : rows) {
-    std::map<std::string, const json*> by_name;
-    for (const auto& [name, v] : row) by_name[name] = &v;
-    for (size_t i = 0; i < columns.size(); ++i) {
-      const auto it = by_name.find(columns[i]);
-      o << (i ? "," : "") << (it == by_name.end() ? "null" : csv_cell(*it->second));
-    }
+  std::vector<std::string> cells(columns.size());
+  for (const auto& r : records) {
+    std::fill(cells.begin(), cells.end(), "null");
+    for (const auto& [name, v] : trial_row(r)) cells[column_of[name]] = csv_cell(v);
+    for (size_t i = 0; i < cells.size(); ++i) o << (i ? "," : "") << cells[i];
     o << "\n";
   }
   return o.str();

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# runs the shipped studies and refreshes their committed results under experiments/results/:
+# the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness ...]  (default: all)
+# expects a Release build in build/ (scripts/setup.sh makes one)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=build/bin/amosclimb
+results=experiments/results
+mkdir -p "$results"
+studies=("$@")
+((${#studies[@]})) || studies=(paper ablation limit randomised robustness)
+
+# keeps a study's tables and plot: summary.csv, summary.json and its png
+keep() {
+  local name=$1 dir=$2 png=${3:-success_rate.png}
+  cp "$dir/summary.csv" "$results/${name}_summary.csv"
+  cp "$dir/summary.json" "$results/${name}_summary.json"
+  [[ -f $dir/$png ]] && cp "$dir/$png" "$results/${name}.png"
+  return 0
+}
+
+sweep() {
+  local name=$1
+  rm -rf "out/$name"
+  SECONDS=0
+  "$bin" sweep "experiments/$name.yaml" --out "out/$name" --quiet | tee "out/$name.txt"
+  echo "$name: ${SECONDS} s wall" | tee -a "out/$name.txt"
+}
+
+for study in "${studies[@]}"; do
+  case $study in
+    paper)
+      sweep paper_sweep
+      keep paper_sweep out/paper_sweep
+      cp out/paper_sweep.txt "$results/paper_sweep_table.txt" ;;
+    ablation)
+      sweep ablation
+      keep ablation out/ablation
+      cp out/ablation.txt "$results/ablation_table.txt" ;;
+    limit)
+      rm -rf out/limit
+      "$bin" limit experiments/limit.yaml --out out/limit --quiet | tee out/limit.txt
+      keep limit out/limit
+      cp out/limit/limit.json "$results/limit.json"
+      cp out/limit.txt "$results/limit_table.txt" ;;
+    randomised)
+      [[ -f out/paper_sweep/summary.json ]] || sweep paper_sweep
+      sweep randomised
+      keep randomised out/randomised
+      "$bin" compare out/paper_sweep out/randomised | tee "$results/randomised_vs_nominal.txt" ;;
+    robustness)
+      sweep robustness
+      keep robustness out/robustness
+      python3 build/share/amosclimb/scripts/plot_cells.py out/robustness "$results/robustness.png"
+      cp out/robustness.txt "$results/robustness_table.txt" ;;
+    *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
+  esac
+done
