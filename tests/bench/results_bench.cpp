@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir / "trials");
   const auto records = make_records(n);
-  for (const auto& r : records) write_atomically((dir / "trials" / (r.id + ".json")).string(), record_to_json(r));
+  for (const auto& r : records)
+    write_atomically((dir / "trials" / (r.id + ".json")).string(), record_to_json(r));
 
   auto t0 = std::chrono::steady_clock::now();
   const SweepSummary s = summarize(records, "bench", "0123456789abcdef");
@@ -58,9 +59,10 @@ int main(int argc, char** argv) {
   t0 = std::chrono::steady_clock::now();
   const auto back = read_records({dir.string()});
   const double read_s = seconds_since(t0);
-  std::printf("%d records, %zu cells: summarise %.3f s, write summary.json + summary.csv + "
-              "trials.csv %.3f s, read %zu records back %.3f s\n",
-              n, s.cells.size(), summarise_s, write_s, back.size(), read_s);
+  std::printf(
+      "%d records, %zu cells: summarise %.3f s, write summary.json + summary.csv + "
+      "trials.csv %.3f s, read %zu records back %.3f s\n",
+      n, s.cells.size(), summarise_s, write_s, back.size(), read_s);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -18,12 +18,12 @@ using test::run_cli;
 // 2 heights x 2 frictions x 1 trial, half a simulated second each (every trial times out)
 std::string vary_experiment(const std::string& dir, const std::string& extra = "") {
   const std::string path = dir + "/vary.yaml";
-  test::write_file(path, "name: vary2x2\nscenario: " +
-                             test::source_path("scenarios/step_13cm.yaml") +
-                             "\nheights: [0.09, 0.125]\nvary:\n  world.contact.friction: [0.8, 1.0]\n"
-                             "trials: 1\nseed: 5\nrandomize: {yaw_deg: 2, scale: {mass: {uniform: "
-                             "{lo: 0.95, hi: 1.05}}}}\nset: [\"duration=0.5\"]\n" +
-                             extra);
+  test::write_file(path,
+                   "name: vary2x2\nscenario: " + test::source_path("scenarios/step_13cm.yaml") +
+                       "\nheights: [0.09, 0.125]\nvary:\n  world.contact.friction: [0.8, 1.0]\n"
+                       "trials: 1\nseed: 5\nrandomize: {yaw_deg: 2, scale: {mass: {uniform: "
+                       "{lo: 0.95, hi: 1.05}}}}\nset: [\"duration=0.5\"]\n" +
+                       extra);
   return path;
 }
 
@@ -84,9 +84,27 @@ TEST(CliExperiment, TwoByTwoVaryGoesThroughCompareAndCheck) {
                    "rate: 0}\n");
   const auto missing = run_cli("check " + dir + "/a/summary.json " + dir + "/missing.yaml");
   EXPECT_EQ(missing.exit_code, 2);
-  EXPECT_NE(missing.err.find(dir + "/missing.yaml:3: error: cell height 9 cm, friction 0.7 is missing"),
-            std::string::npos)
+  EXPECT_NE(
+      missing.err.find(dir + "/missing.yaml:3: error: cell height 9 cm, friction 0.7 is missing"),
+      std::string::npos)
       << missing.err;
+}
+
+TEST(CliExperiment, APlotFailurePrintsTheScriptsOwnError) {
+  const std::string dir = test::temp_dir("cli_plot_error");
+  fs::create_directories(dir + "/scripts");
+  test::write_file(dir + "/scripts/plot_sweep.py",
+                   "import sys\nsys.exit('plot_sweep: the axes are upside down')\n");
+  const std::string e = vary_experiment(dir);
+  ::setenv("AMOSCLIMB_SCRIPTS_DIR", (dir + "/scripts").c_str(), 1);
+  const auto r = run_cli("sweep " + e + " --out " + dir + "/out --quiet --jobs 2");
+  ::unsetenv("AMOSCLIMB_SCRIPTS_DIR");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(
+      r.err.find("the plot script plot_sweep.py failed:\n  plot_sweep: the axes are upside down"),
+      std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("matplotlib"), std::string::npos) << r.err;
 }
 
 TEST(CliExperiment, CompareWithNoCommonCellIsAnError) {
@@ -112,8 +130,9 @@ TEST(CliExperiment, LimitTargetOutsideZeroOneIsRefused) {
   for (const char* t : {"0", "1", "1.5", "-0.2", "x"}) {
     const auto r = run_cli(std::string("limit ") + e + " --target " + t + " --out " + dir + "/out");
     EXPECT_EQ(r.exit_code, 2) << t;
-    EXPECT_NE(r.err.find(std::string("--target ") + t + ": error: each target must be a rate in (0, 1)"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find(std::string("--target ") + t + ": error: each target must be a rate in (0, 1)"),
+        std::string::npos)
         << r.err;
     EXPECT_TRUE(empty_or_missing(dir + "/out"));
   }

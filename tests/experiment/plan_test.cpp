@@ -192,3 +192,43 @@ INSTANTIATE_TEST_SUITE_P(
 
 }  // namespace
 }  // namespace amosclimb
+
+namespace amosclimb {
+namespace {
+
+std::string between(const std::string& text, const std::string& begin, const std::string& end) {
+  const auto a = text.find(begin);
+  const auto b = text.find(end, a == std::string::npos ? 0 : a);
+  if (a == std::string::npos || b == std::string::npos) return "";
+  return text.substr(a + begin.size(), b - a - begin.size());
+}
+
+// the README's experiment example is a valid experiment
+TEST(Readme, ExperimentExampleLoads) {
+  const std::string readme = test::read_file(test::source_path("README.md"));
+  std::string yaml = between(readme, "```yaml\nname: friction_study", "```");
+  ASSERT_FALSE(yaml.empty());
+  yaml = "name: friction_study" + yaml;
+  const auto replace = [&yaml](const std::string& from, const std::string& to) {
+    yaml.replace(yaml.find(from), from.size(), to);
+  };
+  replace("../scenarios/step_13cm.yaml", test::source_path("scenarios/step_13cm.yaml"));
+  replace("references/goldschmidt2012.yaml",
+          test::source_path("experiments/references/goldschmidt2012.yaml"));
+  const std::string path = test::temp_dir("readme_example") + "/e.yaml";
+  test::write_file(path, yaml);
+  const Experiment e = load_experiment(path);
+  EXPECT_EQ(expand_cells(e).size(), 72u);
+}
+
+// the README's scenario reference is the generated one
+TEST(Readme, ScenarioReferenceIsCurrent) {
+  const std::string readme = test::read_file(test::source_path("README.md"));
+  const std::string table =
+      between(readme, "<!-- scenario-reference:begin -->\n", "<!-- scenario-reference:end -->");
+  EXPECT_EQ(table, scenario_reference_markdown())
+      << "regenerate with: amosclimb config --reference";
+}
+
+}  // namespace
+}  // namespace amosclimb

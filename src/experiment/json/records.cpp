@@ -16,7 +16,6 @@ namespace {
 
 using nlohmann::json;
 
-
 json text_or_null(const std::string& s) {
   return s.empty() ? json(nullptr) : json(s);
 }
