@@ -198,7 +198,7 @@ namespace {
 
 std::string between(const std::string& text, const std::string& begin, const std::string& end) {
   const auto a = text.find(begin);
-  const auto b = text.find(end, a == std::string::npos ? 0 : a);
+  const auto b = text.find(end, a == std::string::npos ? 0 : a + begin.size());
   if (a == std::string::npos || b == std::string::npos) return "";
   return text.substr(a + begin.size(), b - a - begin.size());
 }
