@@ -48,7 +48,10 @@ class LimitRunner {
       const Cell cell = make_cell(e_, {{kHeightKey, number_text(h)}});
       specs.push_back(make_trial(e_, cell, next_trial_[cell.label]++, index_++));
     }
-    run_trials(e_, specs, o_);
+    const SweepReport report = run_trials(e_, specs, o_);
+    if (!report.missing.empty())
+      throw Error("limit: error: " + report.missing.front() +
+                  " has no record (its worker was stopped from outside)");
     o_.resume = true;  // later rounds add to the same directory
     std::map<std::string, bool> ok;
     for (const auto& r : read_records({o_.out_dir})) ok[r.id] = is_success(r.result.outcome);

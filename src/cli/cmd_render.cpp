@@ -33,7 +33,7 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string camera = "side";
   double fov_deg = 45.0;  // vertical field of view
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   std::optional<double> height;    // [m]
   std::optional<double> duration;  // [s]
   std::vector<std::string> sets;
@@ -105,7 +105,7 @@ int run(const RenderOptions& o) {
 
   std::vector<std::string> sets = o.sets;
   std::string scenario_path = o.scenario;
-  std::uint64_t seed = o.seed;
+  std::uint64_t seed = parse_seed("--seed", o.seed);
   if (!o.from.empty()) {
     const Replay replay = prepare_replay(o.from, o.trial);
     scenario_path = replay.scenario;
@@ -176,7 +176,8 @@ Action add_render_command(CLI::App& app) {
   return [o, height, duration, h, d, no_overlay] {
     if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
     if (h->count()) {
-      if (!(*height > 0)) fail("--height", "must be a positive number of metres");
+      if (!(*height > 0 && *height <= 1.0))
+        fail("--height", "must be a positive number of metres, at most 1");
       o->height = *height;
     }
     if (d->count()) {

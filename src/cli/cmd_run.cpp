@@ -25,11 +25,12 @@ struct RunOptions {
   std::string scenario;
   std::string from;   // a sweep directory
   std::string trial;  // a trial id in it
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   bool json = false;
   std::string trace;
   std::vector<std::string> sets;
   std::optional<double> height;
+  double max_wall = 0.0;
 };
 
 void print_replay(const TrialRecord& rec, const TrialResult& r) {
@@ -45,7 +46,7 @@ void print_replay(const TrialRecord& rec, const TrialResult& r) {
 int run(const RunOptions& o) {
   std::vector<std::string> sets = o.sets;
   std::string scenario_path = o.scenario;
-  std::uint64_t seed = o.seed;
+  std::uint64_t seed = parse_seed("--seed", o.seed);
   std::optional<Replay> replay;
   if (!o.from.empty()) {
     replay = prepare_replay(o.from, o.trial);
@@ -60,6 +61,8 @@ int run(const RunOptions& o) {
   const RobotModel model = load_urdf(scenario.robot.urdf);
   std::unique_ptr<TraceWriter> trace;
   TrialHooks hooks;
+  if (!(o.max_wall >= 0)) throw Error("--max-wall: error: must not be negative");
+  hooks.max_wall_s = o.max_wall;
   if (!o.trace.empty()) {
     trace = std::make_unique<TraceWriter>(o.trace, trace_columns(scenario));
     hooks.want_signals = true;
@@ -91,12 +94,15 @@ Action add_run_command(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "trial seed");
   cmd->add_flag("--json", o->json, "print the result as JSON");
   cmd->add_option("--trace", o->trace, "write a CSV trace, one row per control step");
+  cmd->add_option("--max-wall", o->max_wall,
+                  "wall-clock guard [s]: past it the trial ends as a timeout (0: none)");
   cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")
       ->allow_extra_args(false);
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   return [o, height, h] {
     if (h->count()) {
-      if (!(*height > 0)) throw Error("--height: error: must be a positive number of metres");
+      if (!(*height > 0 && *height <= 1.0))
+        throw Error("--height: error: must be a positive number of metres, at most 1");
       o->height = *height;
     }
     return run(*o);

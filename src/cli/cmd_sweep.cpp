@@ -22,6 +22,7 @@ struct SweepArgs {
   int shard_count = 0;
   bool quiet = false;
   bool count = false;
+  double max_wall = 900.0;
 };
 
 // a merge of shards must hold every trial of the experiment
@@ -43,6 +44,12 @@ void check_complete(const std::vector<std::string>& dirs, const Experiment& e) {
   }
 }
 
+std::string id_list(const std::vector<std::string>& ids) {
+  std::string t;
+  for (size_t i = 0; i < ids.size() && i < 10; ++i) t += (i ? ", " : "") + ids[i];
+  return ids.size() > 10 ? t + ", ..." : t;
+}
+
 int sweep(const SweepArgs& a) {
   const Experiment e = load_experiment(a.experiment);
   if (a.count) {
@@ -56,9 +63,24 @@ int sweep(const SweepArgs& a) {
   o.progress = !a.quiet;
   o.shard = a.shard.empty() ? shard_from_environment(a.shard_count) : parse_shard(a.shard);
   if (a.jobs < 0) throw Error("--jobs: error: must not be negative");
-  const int ran = run_sweep(e, o);
-  std::cerr << "ran " << ran << " trials (shard " << o.shard.index << "/" << o.shard.count << ")\n";
+  if (!(a.max_wall >= 0)) throw Error("--max-wall: error: must not be negative");
+  o.max_wall_s = a.max_wall;
+  const SweepReport report = run_sweep(e, o);
+  std::cerr << "ran " << report.ran << " trials (shard " << o.shard.index << "/" << o.shard.count
+            << ")\n";
+  if (!report.missing.empty()) {
+    std::cerr << "sweep: error: " << report.missing.size()
+              << " trials have no record (their worker was stopped from outside): "
+              << id_list(report.missing) << "; rerun them with --resume\n";
+    return 1;
+  }
   finish_summary({o.out_dir}, o.out_dir, e);
+  if (!report.errors.empty()) {
+    std::cerr << "sweep: error: " << report.errors.size()
+              << " trials could not run (outcome 'error', see their records): "
+              << id_list(report.errors) << "; --resume retries them\n";
+    return 1;
+  }
   return 0;
 }
 
@@ -126,6 +148,9 @@ Action add_sweep_command(CLI::App& app) {
                   "N for index-only schedulers (JOB_COMPLETION_INDEX)");
   cmd->add_flag("--quiet", a->quiet, "no progress lines");
   cmd->add_flag("--count", a->count, "print the number of trials and exit");
+  cmd->add_option("--max-wall", a->max_wall,
+                  "wall-clock guard per trial [s]: past it a trial ends as a timeout (0: none)")
+      ->capture_default_str();
   return [a] { return sweep(*a); };
 }
 

@@ -16,13 +16,15 @@ const char* to_string(Outcome o) {
       return "timeout";
     case Outcome::kNumericalFailure:
       return "numerical_failure";
+    case Outcome::kError:
+      return "error";
   }
   return "?";
 }
 
 bool outcome_from_string(const std::string& name, Outcome& out) {
   for (Outcome o : {Outcome::kCompleted, Outcome::kClimbed, Outcome::kStuck, Outcome::kFell,
-                    Outcome::kTimeout, Outcome::kNumericalFailure}) {
+                    Outcome::kTimeout, Outcome::kNumericalFailure, Outcome::kError}) {
     if (name == to_string(o)) {
       out = o;
       return true;

@@ -12,7 +12,8 @@
 namespace amosclimb {
 namespace {
 
-const char* kOutcomes[] = {"climbed", "completed", "stuck", "fell", "timeout", "numerical_failure"};
+const char* kOutcomes[] = {"climbed", "completed",         "stuck", "fell",
+                           "timeout", "numerical_failure", "error"};
 
 bool same_value(const std::string& a, const std::string& b) {
   return canonical_value(a) == canonical_value(b);

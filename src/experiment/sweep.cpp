@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -73,16 +74,28 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
 
 // the worker: runs one trial and writes its record; never returns
 [[noreturn]] void run_worker(const SweepContext& ctx, const TrialSpec& spec,
-                             const std::string& dir) {
+                             const SweepOptions& o) {
   int code = 0;
   try {
     const Scenario s = parse_scenario(ctx.scenario_text, ctx.experiment.scenario, spec.overrides);
-    const TrialResult r = run_trial(ctx.model, s, spec.seed);
+    TrialHooks hooks;
+    hooks.max_wall_s = o.max_wall_s;
+    const TrialResult r = run_trial(ctx.model, s, spec.seed, hooks);
     const auto height = s.step ? std::optional<double>(s.step->height) : std::nullopt;
-    write_atomically(trial_path(dir, spec), record_to_json(make_record(spec, r, ctx.hash, height)));
+    write_atomically(trial_path(o.out_dir, spec),
+                     record_to_json(make_record(spec, r, ctx.hash, height)));
   } catch (const std::exception& e) {
-    std::cerr << spec.id() << ": " << e.what() << "\n";
-    code = 3;
+    // a setup or i/o error is its own outcome, retried on resume
+    TrialResult r;
+    r.outcome = Outcome::kError;
+    r.message = e.what();
+    try {
+      write_atomically(trial_path(o.out_dir, spec),
+                       record_to_json(make_record(spec, r, ctx.hash, std::nullopt)));
+    } catch (const std::exception&) {
+      std::cerr << spec.id() << ": " << e.what() << "\n";
+      code = 4;
+    }
   }
   std::fflush(nullptr);
   _exit(code);
@@ -95,13 +108,15 @@ bool crashed(int status) {
   return sig == SIGSEGV || sig == SIGFPE || sig == SIGABRT || sig == SIGBUS || sig == SIGILL;
 }
 
-// a worker that died without a record: the trial is recorded as a numerical failure
+// a worker that crashed without a record: ode giving up (exit 3) is a numerical failure,
+// anything else an error
 void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
                   int status) {
   TrialResult r;
-  r.outcome = Outcome::kNumericalFailure;
+  const bool ode = WIFEXITED(status) && WEXITSTATUS(status) == 3;
+  r.outcome = ode ? Outcome::kNumericalFailure : Outcome::kError;
   r.message = WIFSIGNALED(status)
-                  ? "worker killed by signal " + std::to_string(WTERMSIG(status))
+                  ? "worker crashed with signal " + std::to_string(WTERMSIG(status))
                   : "worker exited with code " + std::to_string(WEXITSTATUS(status));
   write_atomically(trial_path(dir, spec),
                    record_to_json(make_record(spec, r, ctx.hash, std::nullopt)));
@@ -140,7 +155,7 @@ Outcome outcome_of(const std::string& path) {
   try {
     return record_from_json(read_text(path), path).result.outcome;
   } catch (const Error&) {
-    return Outcome::kNumericalFailure;
+    return Outcome::kError;
   }
 }
 
@@ -169,7 +184,9 @@ std::vector<TrialSpec> pending_trials(const std::vector<TrialSpec>& specs, const
   std::vector<TrialSpec> todo;
   for (const auto& spec : specs) {
     if (spec.index % o.shard.count != o.shard.index) continue;
-    if (o.resume && fs::exists(trial_path(o.out_dir, spec))) continue;
+    // an error (not physics) is retried on resume; every other record stands
+    const std::string path = trial_path(o.out_dir, spec);
+    if (o.resume && fs::exists(path) && outcome_of(path) != Outcome::kError) continue;
     todo.push_back(spec);
   }
   return todo;
@@ -256,7 +273,10 @@ std::string experiment_hash(const Experiment& e) {
 namespace {
 
 // the worker pool: at most `jobs` forked workers, one trial each
-void run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo, const SweepOptions& o) {
+SweepReport run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo,
+                     const SweepOptions& o) {
+  SweepReport report;
+  report.ran = static_cast<int>(todo.size());
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(static_cast<int>(todo.size()), o.progress);
   std::map<pid_t, TrialSpec> running;
@@ -266,7 +286,7 @@ void run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo, const
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const pid_t pid = fork();
       if (pid < 0) throw Error("sweep: fork failed");
-      if (pid == 0) run_worker(ctx, todo[next], o.out_dir);
+      if (pid == 0) run_worker(ctx, todo[next], o);
       running[pid] = todo[next++];
     }
     int status = 0;
@@ -280,13 +300,17 @@ void run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo, const
     if (!fs::exists(path)) {
       // a worker stopped from outside (time limit, ctrl-c) leaves no record: resume reruns it
       if (!crashed(status)) {
-        progress.done(spec, Outcome::kTimeout);
+        report.missing.push_back(spec.id());
+        progress.done(spec, Outcome::kError);
         continue;
       }
       record_crash(ctx, spec, o.out_dir, status);
     }
-    progress.done(spec, outcome_of(path));
+    const Outcome outcome = outcome_of(path);
+    if (outcome == Outcome::kError) report.errors.push_back(spec.id());
+    progress.done(spec, outcome);
   }
+  return report;
 }
 
 // checks the scenario (and its urdf) before any worker starts or anything is written
@@ -313,30 +337,37 @@ std::unique_ptr<DirLock> open_dir(const SweepContext& ctx, const SweepOptions& o
 
 }  // namespace
 
-void run_trials(const Experiment& e, const std::vector<TrialSpec>& specs, const SweepOptions& o) {
+SweepReport run_trials(const Experiment& e, const std::vector<TrialSpec>& specs,
+                       const SweepOptions& o) {
   const SweepContext ctx = make_context(e);
   const auto lock = open_dir(ctx, o);
-  run_pool(ctx, pending_trials(specs, o), o);
+  return run_pool(ctx, pending_trials(specs, o), o);
 }
 
-int run_sweep(const Experiment& e, const SweepOptions& o) {
-  const SweepContext ctx = make_context(e);
-  const auto lock = open_dir(ctx, o);
-  const auto todo = pending_trials(expand_trials(e), o);
-  run_pool(ctx, todo, o);
-  return static_cast<int>(todo.size());
+SweepReport run_sweep(const Experiment& e, const SweepOptions& o) {
+  return run_trials(e, expand_trials(e), o);
 }
+
+namespace {
+
+constexpr long kMaxShards = 1000000;
+
+// a whole number of at most 7 digits, or -1
+long small_number(const std::string& t) {
+  if (t.empty() || t.size() > 7 || t.find_first_not_of("0123456789") != std::string::npos)
+    return -1;
+  return std::stol(t);
+}
+
+}  // namespace
 
 Shard parse_shard(const std::string& text) {
-  Shard s;
-  int i = 0, n = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 0 || i >= n) {
-    throw Error("--shard " + text + ": error: expected I/N with 0 <= I < N");
-  }
-  s.index = i;
-  s.count = n;
-  return s;
+  const auto slash = text.find('/');
+  const long i = slash == std::string::npos ? -1 : small_number(text.substr(0, slash));
+  const long n = slash == std::string::npos ? -1 : small_number(text.substr(slash + 1));
+  if (i < 0 || n < 1 || n > kMaxShards || i >= n)
+    throw Error("--shard " + text + ": error: expected I/N with 0 <= I < N <= 1000000");
+  return Shard{static_cast<int>(i), static_cast<int>(n)};
 }
 
 namespace {
@@ -345,9 +376,11 @@ bool env_int(const char* name, long& out) {
   const char* v = std::getenv(name);
   if (!v || !*v) return false;
   char* end = nullptr;
+  errno = 0;
   out = std::strtol(v, &end, 10);
-  if (*end != '\0')
-    throw Error(std::string("environment: error: ") + name + "='" + v + "' is not an integer");
+  if (*end != '\0' || errno == ERANGE || out < -kMaxShards || out > kMaxShards)
+    throw Error(std::string("environment: error: ") + name + "='" + v +
+                "' is not an integer within +-1000000");
   return true;
 }
 
@@ -378,7 +411,7 @@ Shard shard_from_environment(int explicit_count) {
   } else {
     return Shard{};
   }
-  if (count < 1 || id < 0 || id >= count) {
+  if (count < 1 || count > kMaxShards || id < 0 || id >= count) {
     throw Error("environment: error: array index " + std::to_string(id) + " outside 0.." +
                 std::to_string(count - 1));
   }

@@ -139,8 +139,14 @@ TrialResult run_trial(const RobotModel& nominal, const Scenario& scenario, std::
   long step = 0;
   using clock = std::chrono::steady_clock;
   double sensors_s = 0.0, controller_s = 0.0, observer_s = 0.0;
+  bool out_of_wall_time = false;
   for (; step < total && !obs.decided(); ++step) {
     if (step % every == 0) {
+      if (hooks.max_wall_s > 0 &&
+          std::chrono::duration<double>(clock::now() - wall_start).count() > hooks.max_wall_s) {
+        out_of_wall_time = true;
+        break;
+      }
       const auto t0 = clock::now();
       const SensorFrame f = sensors.read(world);
       const auto t1 = clock::now();
@@ -168,6 +174,11 @@ TrialResult run_trial(const RobotModel& nominal, const Scenario& scenario, std::
   }
   frames.emit_due(world, step == total);
   TrialResult r = obs.finish(world);
+  if (out_of_wall_time) {
+    r.outcome = Outcome::kTimeout;
+    r.message = "wall-clock guard: stopped after " + std::to_string(hooks.max_wall_s) +
+                " s of wall time at " + std::to_string(world.time()) + " s simulated";
+  }
   r.seed = seed;
   r.steps = step;
   r.wall_time_s =

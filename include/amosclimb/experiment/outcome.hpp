@@ -4,7 +4,8 @@
 
 namespace amosclimb {
 
-enum class Outcome { kCompleted, kClimbed, kStuck, kFell, kTimeout, kNumericalFailure };
+// kError: the trial could not run (a setup or i/o error, a crashed worker): not physics
+enum class Outcome { kCompleted, kClimbed, kStuck, kFell, kTimeout, kNumericalFailure, kError };
 
 const char* to_string(Outcome o);
 // the inverse; returns false for an unknown name

@@ -23,6 +23,15 @@ struct SweepOptions {
   Shard shard;
   bool progress = true;
   bool refuse_foreign = true;  // refuse an --out that holds another experiment
+  double max_wall_s = 900.0;   // wall-clock guard per trial [s]; 0: none
+};
+
+// what a sweep did: trials run, trials whose worker left no record (killed from outside),
+// trials that ended in an error (not physics); the last two rerun on --resume
+struct SweepReport {
+  int ran = 0;
+  std::vector<std::string> missing;
+  std::vector<std::string> errors;
 };
 
 // the hash of everything that decides a trial: experiment, scenario and urdf texts
@@ -31,10 +40,11 @@ std::string experiment_hash(const Experiment& e, const std::string& scenario_tex
 // the same, reading the experiment's scenario and its urdf from disk
 std::string experiment_hash(const Experiment& e);
 
-// runs the experiment's share of trials; returns the number of trials that ran now
-int run_sweep(const Experiment& e, const SweepOptions& o);
+// runs the experiment's share of trials
+SweepReport run_sweep(const Experiment& e, const SweepOptions& o);
 // runs the given trials into o.out_dir (the worker pool of run_sweep, for adaptive searches)
-void run_trials(const Experiment& e, const std::vector<TrialSpec>& specs, const SweepOptions& o);
+SweepReport run_trials(const Experiment& e, const std::vector<TrialSpec>& specs,
+                       const SweepOptions& o);
 
 // the shard from --shard or the scheduler's array variables (slurm, kubernetes, aws batch)
 Shard shard_from_environment(int explicit_count);

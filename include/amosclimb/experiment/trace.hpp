@@ -1,5 +1,6 @@
 #pragma once
-// a csv trace, one row per control step; written to FILE.tmp and renamed when complete.
+// a csv trace, one row per control step; written to FILE.tmp.PID beside it, fsync'd and renamed
+// when complete (only onto a regular file or a new path); a failed run leaves no file.
 #include <cstdio>
 #include <string>
 #include <vector>

@@ -54,6 +54,7 @@ struct TrialHooks {
   std::function<void(const World&)> on_frame;
   double frame_interval_s = 0.0;
   bool want_signals = false;  // collect the trace row
+  double max_wall_s = 0.0;    // wall-clock guard: past this the trial ends as a timeout; 0: none
 };
 
 // column names of the trace row handed to on_control

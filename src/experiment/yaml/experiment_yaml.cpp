@@ -316,10 +316,7 @@ Experiment load_experiment(const std::string& path) {
     top.fail("scenario", "'" + e.scenario + "' does not exist");
   e.trials = top.integer("trials", e.trials);
   if (e.trials < 1 || e.trials > 100000) top.fail("trials", "must be 1..100000");
-  const double seed = top.number("seed", 1.0);
-  if (seed < 0 || seed != std::floor(seed) || seed >= 9007199254740992.0)
-    top.fail("seed", "must be a non-negative integer below 2^53");
-  e.seed = static_cast<std::uint64_t>(seed);
+  e.seed = top.uint64("seed", e.seed);
   for (const auto& n : top.list("set")) {
     if (!n.IsScalar()) top.fail("set", "must be a list of 'dotted.key=value' strings");
     e.overrides.push_back(n.Scalar());

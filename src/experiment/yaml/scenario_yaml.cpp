@@ -42,7 +42,7 @@ BoxObstacle read_box(const StrictMap& world, const YAML::Node& n, int index) {
 StepObstacle read_step(StrictMap m) {
   StepObstacle s;
   s.height = m.number("height", s.height);
-  if (!(s.height > 0)) m.fail("height", "must be positive");
+  if (!(s.height > 0) || s.height > 1.0) m.fail("height", "must be positive, at most 1 m");
   s.distance = m.positive("distance", s.distance);
   s.width = m.positive("width", s.width);
   s.depth = m.positive("depth", s.depth);
@@ -54,7 +54,7 @@ StepObstacle read_step(StrictMap m) {
 void read_world(StrictMap m, Scenario& s) {
   WorldConfig& w = s.world;
   w.dt = m.positive("dt", w.dt);
-  if (w.dt > 0.02) m.fail("dt", "must be at most 0.02 s");
+  if (w.dt > 0.02 || w.dt < 1e-4) m.fail("dt", "must be 0.0001..0.02 s");
   w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep"
                ? StepMethod::kQuickStep
                : StepMethod::kWorldStep;
@@ -178,6 +178,8 @@ void read_controller(StrictMap m, ControllerConfig& c) {
   c.nlc.steer_right = m.number("steer_right", 1.0);
   c.nlc.phase_switch = m.number("phase_switch", 0.0);
   c.nlc.initial_phase = m.number("initial_phase_deg", 0.0) * kDeg;
+  if (std::abs(c.nlc.initial_phase) > 3600 * kDeg)
+    m.fail("initial_phase_deg", "must be within +-3600 deg");
   c.latency_steps = m.integer("latency_steps", c.latency_steps);
   if (c.latency_steps < 0 || c.latency_steps > 20) m.fail("latency_steps", "must be 0..20");
   read_us(m.map("us_preprocessing"), c.us_preprocessing);
@@ -270,6 +272,9 @@ Scenario parse_scenario_logged(const std::string& text, const std::string& path,
   if (std::abs(every - std::round(every)) > 1e-6 || every < 1) {
     throw Error(located(path, 0, "controller.rate_hz must divide the physics rate 1/world.dt"));
   }
+  // a trial's step count stays sane: 10^7 physics steps are about 40 minutes on one core
+  if (s.duration / s.world.dt > 1e7)
+    throw Error(located(path, 0, "duration / world.dt must be at most 10^7 physics steps"));
   YAML::Emitter out;
   out << root;
   s.canonical = out.c_str();

@@ -1,9 +1,12 @@
 #include "strict_reader.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
+#include <set>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
@@ -140,6 +143,22 @@ int StrictMap::integer(const std::string& key, int fallback) const {
   return i;
 }
 
+std::uint64_t StrictMap::uint64(const std::string& key, std::uint64_t fallback) const {
+  std::uint64_t u = fallback;
+  if (has(key)) {
+    const YAML::Node v = value(key);
+    const std::string t = v.IsScalar() ? v.Scalar() : "";
+    errno = 0;
+    char* end = nullptr;
+    const bool digits = !t.empty() && t.find_first_not_of("0123456789") == std::string::npos;
+    if (digits) u = std::strtoull(t.c_str(), &end, 10);
+    if (!digits || errno == ERANGE)
+      fail(key, "must be a whole number from 0 to 18446744073709551615");
+  }
+  log(key, "integer", std::to_string(fallback), std::to_string(u));
+  return u;
+}
+
 bool StrictMap::boolean(const std::string& key, bool fallback) const {
   bool b = fallback;
   if (has(key)) {
@@ -242,24 +261,85 @@ void StrictMap::finish() {
   }
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
-  try {
-    return YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw Error(located(path, 0, "cannot open the file"));
-  } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                std::to_string(e.mark.column + 1) + ": error: " + e.msg);
+namespace {
+
+constexpr size_t kMaxYamlBytes = 1 << 20;  // a scenario or experiment is a few kilobytes
+constexpr int kMaxYamlDepth = 32;          // nesting levels of maps and lists
+
+std::string mark_text(const std::string& path, const YAML::Mark& m) {
+  return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
+}
+
+// flow brackets nest without indentation: bound them before the recursive parser sees them
+void check_nesting(const std::string& text, const std::string& path) {
+  int depth = 0, line = 1;
+  char quote = 0;
+  for (char c : text) {
+    if (c == '\n') ++line;
+    if (quote) {
+      if (c == quote) quote = 0;
+      continue;
+    }
+    if (c == '#') quote = '\n';  // a comment runs to the end of its line
+    if (c == '"' || c == '\'') quote = c;
+    if (c == '[' || c == '{') ++depth;
+    if (c == ']' || c == '}') --depth;
+    if (depth > kMaxYamlDepth)
+      throw Error(path + ":" + std::to_string(line) + ": error: nested deeper than " +
+                  std::to_string(kMaxYamlDepth) + " levels");
   }
 }
 
-YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
-  try {
-    return YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ":" +
-                std::to_string(e.mark.column + 1) + ": error: " + e.msg);
+// yaml-cpp keeps the first of two equal keys silently: refuse them, and anything too deep
+void check_node(const YAML::Node& n, const std::string& path, int depth) {
+  if (depth > kMaxYamlDepth)
+    throw Error(mark_text(path, n.Mark()) + "error: nested deeper than " +
+                std::to_string(kMaxYamlDepth) + " levels");
+  if (n.IsSequence()) {
+    for (const auto& item : n) check_node(item, path, depth + 1);
+  } else if (n.IsMap()) {
+    std::set<std::string> keys;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw Error(mark_text(path, kv.first.Mark()) + "error: a key must be a plain value");
+      if (!keys.insert(kv.first.Scalar()).second)
+        throw Error(mark_text(path, kv.first.Mark()) + "error: duplicate key '" +
+                    kv.first.Scalar() + "'");
+      check_node(kv.second, path, depth + 1);
+    }
   }
+}
+
+}  // namespace
+
+YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
+  if (text.size() > kMaxYamlBytes)
+    throw Error(located(path, 0, "is larger than 1 MiB (not a scenario or experiment)"));
+  check_nesting(text, path);
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw Error(mark_text(path, e.mark) + "error: " + e.msg);
+  }
+  if (docs.size() > 1)
+    throw Error(mark_text(path, docs[1].Mark()) + "error: a second YAML document (one per file)");
+  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
+  check_node(root, path, 0);
+  return root;
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(located(path, 0, "cannot open the file"));
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxYamlBytes)
+      throw Error(located(path, 0, "is larger than 1 MiB (not a scenario or experiment)"));
+  }
+  return parse_yaml_text(text, path);
 }
 
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {

@@ -3,6 +3,7 @@
 // name file:line:column and the dotted key. the only yaml-cpp users live in this folder.
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -40,6 +41,8 @@ class StrictMap {
   double positive(const std::string& key, double fallback) const;
   double non_negative(const std::string& key, double fallback) const;
   int integer(const std::string& key, int fallback) const;
+  // any uint64 exactly, written in decimal digits (no sign, fraction or exponent)
+  std::uint64_t uint64(const std::string& key, std::uint64_t fallback) const;
   bool boolean(const std::string& key, bool fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   std::string choice(const std::string& key, const std::string& fallback,
