@@ -1,0 +1,249 @@
+// the bad-input table: every class of refused input exits 2 with one line that names the file,
+// line and key (or the option), and leaves no file behind.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <map>
+
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct BadInput {
+  const char* name;
+  const char* file;  // written as D/f.yaml when not empty ("{S}": the source dir)
+  const char* args;  // "{D}": the case's temp dir
+  const char* expect;
+  int exit_code = 2;
+};
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  for (auto p = text.find(from); p != std::string::npos; p = text.find(from, p + to.size()))
+    text.replace(p, from.size(), to);
+  return text;
+}
+
+class BadInputTest : public ::testing::TestWithParam<BadInput> {};
+
+TEST_P(BadInputTest, ExitsTwoWithOneNamedLineAndWritesNothing) {
+  const BadInput& c = GetParam();
+  const std::string dir = test::temp_dir(std::string("bad_") + c.name);
+  const std::string source = AMOSCLIMB_SOURCE_DIR;
+  const auto expand = [&](const std::string& t) {
+    return replaced(replaced(t, "{D}", dir), "{S}", source);
+  };
+  std::string file = c.file;
+  // a scenario case gets the robot appended (line numbers stay), unless it is about the robot
+  if (std::string(c.args).rfind("run {D}", 0) == 0 && file.find("robot:") == std::string::npos)
+    file += "robot: {urdf: {S}/models/amos2/amos2.urdf}\n";
+  if (!file.empty()) test::write_file(dir + "/f.yaml", expand(file));
+  if (std::string(c.name).find("fifo") != std::string::npos)
+    ::mkfifo((dir + "/fifo").c_str(), 0644);
+  if (std::string(c.name).find("symlink") != std::string::npos)
+    fs::create_symlink("/etc/hostname", dir + "/link");
+  const auto before = std::distance(fs::directory_iterator(dir), fs::directory_iterator{});
+  const auto r = test::run_cli(expand(c.args));
+  EXPECT_EQ(r.exit_code, c.exit_code) << r.out << r.err;
+  EXPECT_NE(r.err.find(expand(c.expect)), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  // nothing written: no output directory, no trace, no temporary file
+  const auto after = std::distance(fs::directory_iterator(dir), fs::directory_iterator{});
+  EXPECT_EQ(after, before) << "a file was left in " << dir;
+  EXPECT_FALSE(fs::exists(dir + "/out"));
+}
+
+// a minimal experiment around a scenario file of its own
+#define EXPERIMENT(body) "scenario: {S}/scenarios/stand.yaml\ntrials: 1\n" body
+
+const BadInput kCases[] = {
+    // scenario files
+    {"unknown_key", "name: s\nduraton: 1\n", "run {D}/f.yaml",
+     "{D}/f.yaml:2:1: error: unknown key 'duraton' (did you mean 'duration'?)"},
+    {"wrong_type", "duration: long\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:11: error: 'duration' must be a number"},
+    {"duplicate_key", "duration: 1\nduration: 2\n", "run {D}/f.yaml",
+     "{D}/f.yaml:2:1: error: duplicate key 'duration'"},
+    {"second_document", "duration: 1\n---\nduration: 2\n", "run {D}/f.yaml",
+     "{D}/f.yaml:3:1: error: a second YAML document"},
+    {"nan", "duration: .nan\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:11: error: 'duration' must be finite"},
+    {"dt_tiny", "world: {dt: 0.00001}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:13: error: 'world.dt' must be 0.0001..0.02 s"},
+    {"dt_large", "world: {dt: 0.5}\n", "run {D}/f.yaml", "'world.dt' must be 0.0001..0.02 s"},
+    {"steps_unbounded",
+     "duration: 50000\nworld: {dt: 0.001}\nrobot: {urdf: {S}/models/amos2/amos2.urdf}\ncontroller: "
+     "{rate_hz: 20}\n",
+     "run {D}/f.yaml", "{D}/f.yaml: error: duration / world.dt must be at most 10^7 physics steps"},
+    {"phase_huge", "controller: {initial_phase_deg: 1e9}\n", "run {D}/f.yaml",
+     "'controller.initial_phase_deg' must be within +-3600 deg"},
+    {"step_too_high", "world: {step_obstacle: {height: 2}}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:33: error: 'world.step_obstacle.height' must be positive, at most 1 m"},
+    {"step_negative", "world: {step_obstacle: {height: -0.1}}\n", "run {D}/f.yaml",
+     "'world.step_obstacle.height' must be positive"},
+    {"rate_zero", "controller: {rate_hz: 0}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:23: error: 'controller.rate_hz' must be positive"},
+    {"rate_not_dividing", "robot: {urdf: {S}/models/amos2/amos2.urdf}\ncontroller: {rate_hz: 30}\n",
+     "run {D}/f.yaml", "controller.rate_hz must divide the physics rate"},
+    {"latency_large", "controller: {latency_steps: 50}\n", "run {D}/f.yaml",
+     "'controller.latency_steps' must be 0..20"},
+    {"scale_zero", "scale: {mass: 0}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:15: error: 'scale.mass' must be positive"},
+    {"scale_large", "scale: {effort: 20}\n", "run {D}/f.yaml", "'scale.effort' must be at most 10"},
+    {"nested_deep",
+     "a: [[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[[1]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]]\n",
+     "run {D}/f.yaml", "{D}/f.yaml:1: error: nested deeper than 32 levels"},
+    {"unterminated_quote", "name: \"s\nduration: 1\n", "run {D}/f.yaml", "{D}/f.yaml:"},
+    {"max_points", "world: {contact: {max_points: 9}}\n", "run {D}/f.yaml",
+     "'world.contact.max_points' must be 1..8"},
+    {"gait_unknown", "controller: {gait: gallop}\n", "run {D}/f.yaml",
+     "'controller.gait' must be one of wave, tetrapod, tripod (got 'gallop')"},
+    {"flip_deg", "outcome: {flip_deg: 95}\n", "run {D}/f.yaml",
+     "'outcome.flip_deg' must be below 90 deg"},
+    {"urdf_missing", "robot: {urdf: nothing.urdf}\n", "run {D}/f.yaml", "{D}/nothing.urdf"},
+    {"friction_negative", "world: {contact: {friction: -1}}\n", "run {D}/f.yaml",
+     "'world.contact.friction' must not be negative"},
+    {"not_a_mapping", "robot: 5\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:8: error: 'robot' must be a mapping"},
+    {"mi_range", "controller: {cpg: {mi: 0.6}}\n", "run {D}/f.yaml",
+     "'controller.cpg.mi' must be in [0, 0.5]"},
+    {"obstacle_size", "world: {obstacles: [{size: [0.1, 0, 0.1]}]}\n", "run {D}/f.yaml",
+     "'world.obstacles[0].size' must be positive"},
+    // --set
+    {"set_no_equals", "", "run {S}/scenarios/stand.yaml --set duration",
+     "--set duration: error: expected KEY=VALUE"},
+    {"set_typo", "", "run {S}/scenarios/stand.yaml --set controller.cpg.mj=0.1",
+     "--set controller.cpg.mj=0.1: error: unknown key 'controller.cpg.mj' (did you mean "
+     "'controller.cpg.mi'?)"},
+    {"set_wrong_type", "", "run {S}/scenarios/stand.yaml --set duration=soon",
+     "--set duration=soon: error: 'duration' must be a number"},
+    {"set_through_a_value", "", "run {S}/scenarios/stand.yaml --set duration.x=1",
+     "--set duration.x=1: error: 'duration' is not a mapping"},
+    {"set_bad_yaml", "", "run {S}/scenarios/stand.yaml --set duration=[1",
+     "--set duration=[1: error:"},
+    // command-line numbers
+    {"seed_negative", "", "run {S}/scenarios/stand.yaml --seed -1",
+     "--seed -1: error: must be a whole number from 0 to 18446744073709551615"},
+    {"seed_exponent", "", "run {S}/scenarios/stand.yaml --seed 1e23",
+     "--seed 1e23: error: must be a whole number"},
+    {"seed_overflow", "", "run {S}/scenarios/stand.yaml --seed 18446744073709551616",
+     "--seed 18446744073709551616: error:"},
+    {"seed_fraction", "", "run {S}/scenarios/stand.yaml --seed 1.5", "--seed 1.5: error:"},
+    {"height_huge", "", "run {S}/scenarios/step_13cm.yaml --height 1e308",
+     "--height: error: must be a positive number of metres, at most 1"},
+    {"height_negative", "", "run {S}/scenarios/step_13cm.yaml --height -0.1",
+     "--height: error: must be a positive number of metres"},
+    {"shard_index", EXPERIMENT("heights: [0.1]\n"), "sweep {D}/f.yaml --out {D}/out --shard 5/2",
+     "--shard 5/2: error: expected I/N with 0 <= I < N <= 1000000"},
+    {"shard_zero", EXPERIMENT("heights: [0.1]\n"), "sweep {D}/f.yaml --out {D}/out --shard 0/0",
+     "--shard 0/0: error:"},
+    {"shard_overflow", EXPERIMENT("heights: [0.1]\n"),
+     "sweep {D}/f.yaml --out {D}/out --shard 99999999999/100000000000",
+     "--shard 99999999999/100000000000: error:"},
+    {"jobs_negative", EXPERIMENT("heights: [0.1]\n"), "sweep {D}/f.yaml --out {D}/out --jobs -1",
+     "--jobs: error: must not be negative"},
+    {"max_wall_negative", "", "run {S}/scenarios/stand.yaml --max-wall -1",
+     "--max-wall: error: must not be negative"},
+    // traces only onto a regular file or a new path
+    {"trace_device", "", "run {S}/scenarios/stand.yaml --set duration=0.1 --trace /dev/null",
+     "/dev/null: error: is not a regular file"},
+    {"trace_fifo", "", "run {S}/scenarios/stand.yaml --set duration=0.1 --trace {D}/fifo",
+     "{D}/fifo: error: is not a regular file"},
+    {"trace_symlink", "", "run {S}/scenarios/stand.yaml --set duration=0.1 --trace {D}/link",
+     "{D}/link: error: is not a regular file"},
+    {"trace_directory", "", "run {S}/scenarios/stand.yaml --set duration=0.1 --trace {D}",
+     "{D}: error: is not a regular file"},
+    // experiment files
+    {"vary_unknown", EXPERIMENT("vary:\n  world.contact.frction: [1]\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:4:3: error: 'vary.world.contact.frction': unknown key 'world.contact.frction' "
+     "(did you mean 'world.contact.friction'?)"},
+    {"vary_step_zero", EXPERIMENT("vary:\n  scale.mass: {from: 1, to: 2, step: 0}\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:4:38: error: 'vary.scale.mass.step' must not be 0"},
+    {"vary_step_sign", EXPERIMENT("vary:\n  scale.mass: {from: 1, to: 2, step: -1}\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'vary.scale.mass.step' has the wrong sign for from..to"},
+    {"vary_empty", EXPERIMENT("vary:\n  scale.mass: []\n"), "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:4:15: error: 'vary.scale.mass' must not be empty"},
+    {"vary_value_range", EXPERIMENT("vary:\n  scale.mass: [1, 50]\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:4:3: error: 'vary.scale.mass': 'scale.mass' must be at most 10"},
+    {"vary_repeated_value", EXPERIMENT("vary:\n  scale.mass: [1, 1.0]\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'vary.scale.mass' lists '1' twice"},
+    {"uniform_lo_hi", EXPERIMENT("randomize:\n  scale: {mass: {uniform: {lo: 1.1, hi: 0.9}}}\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:4:32: error: 'randomize.scale.mass.uniform.lo' must not exceed hi"},
+    {"normal_negative_sd", EXPERIMENT("randomize:\n  scale: {mass: {normal: {mean: 1, sd: -1}}}\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'randomize.scale.mass.normal.sd' must not be negative"},
+    {"choice_empty", EXPERIMENT("randomize:\n  latency_steps: {choice: []}\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'randomize.latency_steps.choice' must not be empty"},
+    {"two_distributions",
+     EXPERIMENT("randomize:\n  latency_steps: {choice: [1], uniform: {lo: 0, hi: 1}}\n"),
+     "sweep {D}/f.yaml --out {D}/out", "must be one of {uniform: {lo, hi}}"},
+    {"randomised_out_of_range", EXPERIMENT("randomize:\n  latency_steps: {choice: [0, 99]}\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "randomised 'controller.latency_steps': 'controller.latency_steps' must be 0..20"},
+    {"seed_negative_file", EXPERIMENT("seed: -1\n"), "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:3:7: error: 'seed' must be a whole number from 0 to 18446744073709551615"},
+    {"seed_fraction_file", EXPERIMENT("seed: 1.5\n"), "sweep {D}/f.yaml --out {D}/out",
+     "'seed' must be a whole number"},
+    {"seed_overflow_file", EXPERIMENT("seed: 18446744073709551616\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'seed' must be a whole number"},
+    {"trials_zero", "scenario: {S}/scenarios/stand.yaml\ntrials: 0\n",
+     "sweep {D}/f.yaml --out {D}/out", "{D}/f.yaml:2:9: error: 'trials' must be 1..100000"},
+    {"heights_same_mm", EXPERIMENT("heights: [0.1, 0.1004]\n"), "sweep {D}/f.yaml --out {D}/out",
+     "'heights' must differ by at least 1 mm"},
+    {"variant_unnamed", EXPERIMENT("vary:\n  variant: [{set: [duration=1]}]\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'vary.variant[0].name' is required"},
+    {"variant_twice", EXPERIMENT("vary:\n  variant: [{name: a}, {name: a}]\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'vary.variant[1].name' is used twice"},
+    {"variant_bad_set",
+     EXPERIMENT("vary:\n  variant: [{name: a, set: [controller.bjc.enabld=false]}]\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "variant 'a': unknown key 'controller.bjc.enabld' (did you mean 'controller.bjc.enabled'?)"},
+    {"reference_missing", EXPERIMENT("reference: nothing.yaml\n"), "sweep {D}/f.yaml --out {D}/out",
+     "{D}/nothing.yaml: error: cannot open the reference file"},
+    {"limit_range", EXPERIMENT("limit: {lo_m: 0.2, hi_m: 0.1}\n"), "sweep {D}/f.yaml --out {D}/out",
+     "'limit.hi_m' must exceed lo_m"},
+    {"limit_batch", EXPERIMENT("limit: {batch: 1}\n"), "sweep {D}/f.yaml --out {D}/out",
+     "'limit.batch' must be 2..1000"},
+    {"experiment_duplicate", EXPERIMENT("trials: 2\n"), "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:3:1: error: duplicate key 'trials'"},
+    {"scenario_missing", "scenario: nothing.yaml\n", "sweep {D}/f.yaml --out {D}/out",
+     "{D}/f.yaml:1:11: error: 'scenario' '{D}/nothing.yaml' does not exist"},
+    // baselines, summaries, compare, limit
+    {"baseline_rate", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1.5}\n",
+     "check {S}/tests/data/summary_ok.json {D}/f.yaml",
+     "{D}/f.yaml:3:27: error: 'heights[0].rate' must be in [0, 1]"},
+    {"baseline_level", "level: 0.6\nheights:\n  - {height_m: 0.1, rate: 1}\n",
+     "check {S}/tests/data/summary_ok.json {D}/f.yaml", "'level' must be below 0.5"},
+    {"baseline_cell_missing", "level: 0.05\nheights:\n  - {height_m: 0.2, rate: 1}\n",
+     "check {S}/tests/data/summary_ok.json {D}/f.yaml",
+     "{D}/f.yaml:3: error: cell height 20 cm is missing from"},
+    {"summary_zero_trials", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1}\n",
+     "check {S}/tests/data/summary_zero_trials.json {D}/f.yaml",
+     "summary_zero_trials.json: error: cell height 10 cm has inconsistent counts"},
+    {"summary_more_successes", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1}\n",
+     "check {S}/tests/data/summary_too_many.json {D}/f.yaml",
+     "summary_too_many.json: error: cell height 10 cm has inconsistent counts"},
+    {"compare_disjoint", "",
+     "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_other_cell.json",
+     "shares no cell with"},
+    {"compare_level", "",
+     "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_ok.json --fail-if-worse 2",
+     "--fail-if-worse: error: the level must be in (0, 1)"},
+    {"limit_target", EXPERIMENT("heights: [0.1]\n"),
+     "limit {D}/f.yaml --target 0.5,1.2 --out {D}/out",
+     "--target 0.5,1.2: error: each target must be a rate in (0, 1)"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Classes, BadInputTest, ::testing::ValuesIn(kCases),
+                         [](const ::testing::TestParamInfo<BadInput>& i) {
+                           return std::string(i.param.name);
+                         });
+
+}  // namespace
+}  // namespace amosclimb
