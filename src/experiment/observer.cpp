@@ -1,14 +1,41 @@
 #include "observer.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/world/servo.hpp"
 
 namespace amosclimb {
 namespace {
 
 constexpr double kRad2Deg = 180.0 / M_PI;
-constexpr double kSettle = 2.0;  // [s] before standing metrics count
+constexpr double kSettle = 2.0;       // [s] before standing metrics count
+constexpr double kTouchForce = 0.05;  // [N] a foot force that counts as touching
+
+const char* leg_role(int leg) {
+  static const char* roles[] = {"front", "middle", "hind"};
+  return roles[leg % 3];
+}
+
+std::string foot_label(int leg) {
+  return std::string(leg_role(leg)) + " foot " + leg_name(leg);
+}
+
+std::string cm(double m) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f cm", 100.0 * m);
+  return text;
+}
+
+// where a stance that is not on the top was
+std::string stance_place(const Vec3& p, const StepObstacle& s, double tol) {
+  if (p.z() < tol) return "on the lower ground";
+  if (p.x() <= s.distance) return "on the step face";
+  if (p.x() >= s.distance + s.depth) return "beyond the far edge";
+  return cm(s.height - p.z()) + " below the top";
+}
 
 double yaw_of(const Pose& p) {
   const Vec3 x = p.rotation * Vec3::UnitX();
@@ -21,6 +48,27 @@ double wrap(double a) {
 
 }  // namespace
 
+std::string climb_missing_now(const ClimbView& v, const StepObstacle& s, const OutcomeConfig& o) {
+  if (!v.trunk_missing.empty()) return v.trunk_missing;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const FootView& f = v.feet[leg];
+    if (!f.has_stance) return foot_label(leg) + " has not touched anything";
+    if (f.touches_ground) return foot_label(leg) + " touches the lower ground";
+    const Vec3& p = f.stance;
+    const bool over = p.x() > s.distance && p.x() < s.distance + s.depth;
+    if (!over || std::abs(p.z() - s.height) > o.foot_height_tolerance_m) {
+      return foot_label(leg) + " last stance " + stance_place(p, s, o.foot_height_tolerance_m);
+    }
+  }
+  return "";
+}
+
+std::string weight_missing(double mean_fraction, const OutcomeConfig& o) {
+  if (mean_fraction >= o.weight_fraction) return "";
+  return "feet carried " + std::to_string(static_cast<int>(std::lround(100.0 * mean_fraction))) +
+         " % of the weight";
+}
+
 TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, const World& world)
     : model_(model), scenario_(scenario) {
   rear_ = model.link_index("trunk_rear");
@@ -31,8 +79,20 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
         located(model.source, 0, "the model needs links trunk_rear, trunk_front and joint BJ"));
   }
   for (int leg = 0; leg < kLegs; ++leg) {
-    tibias_.push_back(model.link_index(std::string(leg_name(leg)) + "_tibia"));
+    const int tib = model.link_index(std::string(leg_name(leg)) + "_tibia");
+    if (tib < 0) throw Error(located(model.source, 0, "the model needs the tibia links"));
+    tibias_.push_back(tib);
+    foot_shapes_.emplace_back();
+    foot_radius_.push_back(0.0);
+    for (const auto& s : model.links[tib].shapes) {
+      if (s.type != ShapeType::kSphere) continue;
+      foot_shapes_.back() = s.name;
+      foot_radius_.back() = s.radius;
+    }
   }
+  weight_n_ = model.total_mass() * scenario.world.mass_scale * scenario.world.gravity.norm();
+  const long hold_steps = std::max(1L, std::lround(scenario.outcome.settle_s / scenario.world.dt));
+  weight_share_.assign(static_cast<size_t>(hold_steps), 0.0);
   const Pose p = world.link_pose(rear_);
   start_pos_ = p.position;
   start_yaw_ = yaw_of(p);
@@ -75,6 +135,7 @@ void TrialObserver::on_control(const World& world, const SensorFrame& f) {
 void TrialObserver::on_step(const World& world) {
   const double t = world.time();
   observe_torques(world);
+  if (scenario_.step) observe_feet(world);
   for (int tib : tibias_)
     r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
   if ((world.link_contacts(rear_) | world.link_contacts(front_)) & kTouchGround) {
@@ -97,26 +158,34 @@ void TrialObserver::on_step(const World& world) {
 void TrialObserver::observe_torques(const World& world) {
   for (int j = 0; j < static_cast<int>(model_.joints.size()); ++j) {
     const Joint& jt = model_.joints[j];
-    const double ratio = std::abs(world.joint_torque(j)) / jt.effort;
+    const double torque = world.joint_torque(j);
+    const double ratio = std::abs(torque) / stall_torque(jt, scenario_.servo);
     const bool on_stop = prev_angle_[j] < jt.lower || prev_angle_[j] > jt.upper;
     if (on_stop) {
       if (ratio > r_.max_stop_torque_ratio) {
         r_.max_stop_torque_ratio = ratio;
         r_.max_stop_torque_joint = jt.name;
       }
-    } else if (ratio > r_.max_torque_ratio) {
-      r_.max_torque_ratio = ratio;
-      r_.max_torque_joint = jt.name;
+    } else {
+      const double power = torque * world.joint_rate(j);
+      r_.max_joint_power_w = std::max(r_.max_joint_power_w, std::abs(power));
+      r_.max_drive_power_w = std::max(r_.max_drive_power_w, power);
+      if (ratio > r_.max_torque_ratio) {
+        r_.max_torque_ratio = ratio;
+        r_.max_torque_joint = jt.name;
+      }
     }
     prev_angle_[j] = world.joint_angle(j);
   }
 }
 
-// the whole trunk (every corner of both segments) beyond the step's edge and above its top
-bool TrialObserver::on_top(const World& world) const {
+// the whole trunk (every corner of both segments) beyond the step's edge and above its top;
+// "" when it is, else what is missing
+std::string TrialObserver::trunk_missing(const World& world) const {
   const StepObstacle& s = *scenario_.step;
   for (int link : {rear_, front_}) {
     const Pose p = world.link_pose(link);
+    const std::string segment = link == rear_ ? "rear" : "front";
     for (const auto& shape : model_.links[link].shapes) {
       if (shape.type != ShapeType::kBox) continue;
       for (int c = 0; c < 8; ++c) {
@@ -124,12 +193,57 @@ bool TrialObserver::on_top(const World& world) const {
         const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
                           (c & 4 ? 1 : -1) * half.z());
         const Vec3 w = p.apply(shape.origin.apply(corner));
-        if (w.x() <= s.distance || w.x() >= s.distance + s.depth) return false;
-        if (w.z() < s.height - 0.01) return false;
+        if (w.x() <= s.distance || w.x() >= s.distance + s.depth)
+          return "the " + segment + " trunk segment is not wholly over the step";
+        if (w.z() < s.height - 0.01)
+          return "the " + segment + " trunk segment is not wholly above the top";
       }
     }
   }
-  return std::abs(pitch_deg(world)) < 30.0 && std::abs(roll_deg(world)) < 30.0;
+  if (std::abs(pitch_deg(world)) >= 30.0 || std::abs(roll_deg(world)) >= 30.0)
+    return "the trunk is tilted by 30 deg or more";
+  return "";
+}
+
+// each foot's latest stance and ground touch, and the feet's share of the weight
+void TrialObserver::observe_feet(const World& world) {
+  double carried = 0.0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const int tib = tibias_[leg];
+    const double force = world.shape_normal_force(tib, foot_shapes_[leg]);
+    carried += force;
+    FootView& f = feet_[leg];
+    f.touches_ground = (world.link_contacts(tib) & kTouchGround) != 0;
+    if (force <= kTouchForce) continue;
+    f.has_stance = true;
+    f.stance = foot_centre(world, leg) - Vec3(0, 0, foot_radius_[leg]);
+  }
+  weight_share_[weight_next_] = weight_n_ > 0 ? carried / weight_n_ : 0.0;
+  weight_next_ = (weight_next_ + 1) % weight_share_.size();
+  weight_count_ = std::min(weight_count_ + 1, weight_share_.size());
+}
+
+double TrialObserver::mean_weight_share() const {
+  if (weight_count_ == 0) return 0.0;
+  double sum = 0.0;
+  for (size_t i = 0; i < weight_count_; ++i) sum += weight_share_[i];
+  return sum / static_cast<double>(weight_count_);
+}
+
+Vec3 TrialObserver::foot_centre(const World& world, int leg) const {
+  const int tib = tibias_[leg];
+  const Pose t = world.link_pose(tib);
+  for (const auto& s : model_.links[tib].shapes) {
+    if (s.name == foot_shapes_[leg]) return t.apply(s.origin.position);
+  }
+  return t.position;
+}
+
+ClimbView TrialObserver::climb_view(const World& world) const {
+  ClimbView v;
+  v.trunk_missing = trunk_missing(world);
+  v.feet = feet_;
+  return v;
 }
 
 // once the trunk has stood above the step's top, dropping back below half its height is a fall
@@ -157,12 +271,17 @@ void TrialObserver::check_outcome(const World& world) {
     decided_ = true;
     return;
   }
-  if (on_top(world)) {
+  // strict: trunk and every foot up throughout the hold, the feet carrying the weight
+  if (climb_missing_now(climb_view(world), *scenario_.step, o).empty()) {
     if (on_top_since_ < 0) on_top_since_ = t;
-    if (t - on_top_since_ >= o.settle_s) {
-      r_.outcome = Outcome::kClimbed;
-      r_.time_to_climb_s = on_top_since_;
-      decided_ = true;
+    if (t - on_top_since_ >= o.settle_s - 1e-9) {
+      if (weight_missing(mean_weight_share(), o).empty()) {
+        r_.outcome = Outcome::kClimbed;
+        r_.time_to_climb_s = on_top_since_;
+        decided_ = true;
+        return;
+      }
+      on_top_since_ = t;  // the belly or a shin carried weight: hold again
     }
     return;
   }
@@ -190,6 +309,13 @@ TrialResult TrialObserver::finish(const World& world) {
   r.sim_time_s = world.time();
   if (!decided_) r.outcome = scenario_.step ? Outcome::kTimeout : Outcome::kCompleted;
   if (r.outcome == Outcome::kNumericalFailure) return r;
+  if (scenario_.step && r.outcome != Outcome::kClimbed) {
+    r.reason = climb_missing_now(climb_view(world), *scenario_.step, scenario_.outcome);
+    if (r.reason.empty()) r.reason = weight_missing(mean_weight_share(), scenario_.outcome);
+    if (r.reason.empty())
+      r.reason =
+          "the hold of " + std::to_string(scenario_.outcome.settle_s) + " s was not complete";
+  }
   const Pose p = world.link_pose(rear_);
   const Vec3 d = p.position - start_pos_;
   const Vec3 heading(std::cos(start_yaw_), std::sin(start_yaw_), 0.0);

@@ -1,5 +1,7 @@
 #pragma once
 // watches a trial's simulated state: metrics and the outcome (never seen by the controller).
+#include <array>
+#include <string>
 #include <vector>
 
 #include "amosclimb/control/signals.hpp"
@@ -7,6 +9,25 @@
 #include "amosclimb/world/world.hpp"
 
 namespace amosclimb {
+
+// one foot as the climb check sees it
+struct FootView {
+  bool has_stance = false;      // the foot has touched something since the start
+  Vec3 stance = Vec3::Zero();   // lowest point of the foot at its latest contact [m]
+  bool touches_ground = false;  // the lower leg touches the ground below the step now
+};
+
+// the simulated state the strict climb check reads at one instant
+struct ClimbView {
+  std::string trunk_missing;  // why the trunk is not wholly beyond the edge and above the top
+  std::array<FootView, kLegs> feet;
+};
+
+// the first condition of a strict climb that is missing now, or "" when none is
+std::string climb_missing_now(const ClimbView& v, const StepObstacle& step,
+                              const OutcomeConfig& outcome);
+// the weight condition: the feet's mean share of the robot's weight over the hold
+std::string weight_missing(double mean_fraction, const OutcomeConfig& outcome);
 
 class TrialObserver {
  public:
@@ -25,7 +46,11 @@ class TrialObserver {
   void check_outcome(const World& world);
   void observe_torques(const World& world);
   bool fell_off(const World& world);
-  bool on_top(const World& world) const;
+  std::string trunk_missing(const World& world) const;
+  void observe_feet(const World& world);
+  double mean_weight_share() const;
+  Vec3 foot_centre(const World& world, int leg) const;
+  ClimbView climb_view(const World& world) const;
   double pitch_deg(const World& world) const;
   double roll_deg(const World& world) const;
   double body_angle_deg(const World& world) const;
@@ -35,6 +60,12 @@ class TrialObserver {
   int rear_ = -1, front_ = -1;
   int bj_ = -1;
   std::vector<int> tibias_;
+  std::vector<std::string> foot_shapes_;  // the foot sphere of each tibia
+  std::vector<double> foot_radius_;
+  std::array<FootView, kLegs> feet_;
+  std::vector<double> weight_share_;  // ring of the feet's weight share over the settle time
+  size_t weight_next_ = 0, weight_count_ = 0;
+  double weight_n_ = 0.0;           // the robot's weight [N]
   std::vector<double> prev_angle_;  // joint angles when the current step began
   TrialResult r_;
   bool decided_ = false;
@@ -45,6 +76,7 @@ class TrialObserver {
   double min_z_ = 1e9, max_z_ = -1e9;
   long control_steps_ = 0, all_contact_steps_ = 0;
   double on_top_since_ = -1.0;
+
   bool was_up_ = false;  // the trunk has stood above the step
   double window_start_t_ = 0.0, window_start_x_ = 0.0;
 };

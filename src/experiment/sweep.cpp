@@ -60,6 +60,7 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   rec.seed = spec.seed;
   rec.outcome = r.outcome;
   rec.message = r.message;
+  rec.reason = r.reason;
   rec.time_to_climb_s = r.time_to_climb_s;
   rec.max_pitch_deg = r.max_pitch_deg;
   rec.max_backbone_deg = r.max_backbone_deg;
@@ -67,6 +68,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   rec.max_torque_ratio = r.max_torque_ratio;
   rec.max_torque_joint = r.max_torque_joint;
   rec.max_stop_torque_ratio = r.max_stop_torque_ratio;
+  rec.max_joint_power_w = r.max_joint_power_w;
+  rec.max_drive_power_w = r.max_drive_power_w;
   rec.sim_time_s = r.sim_time_s;
   rec.wall_time_s = r.wall_time_s;
   rec.real_time_factor = r.real_time_factor;

@@ -77,9 +77,16 @@ void check_joint(const Source& src, const TiXmlElement* joint) {
       src.fail(limit, "joint '" + element_name(joint) + "' has no " + key + " limit");
     }
   }
-  if (attr_double(src, limit, "effort") <= 0 || attr_double(src, limit, "velocity") <= 0) {
-    src.fail(limit,
-             "joint '" + element_name(joint) + "' needs positive effort and velocity limits");
+  // the servo's stall torque and no-load speed: its torque-speed line needs both positive
+  if (attr_double(src, limit, "effort") <= 0) {
+    src.fail(limit, "joint '" + element_name(joint) +
+                        "' needs a positive effort (stall torque), got " +
+                        limit->Attribute("effort"));
+  }
+  if (attr_double(src, limit, "velocity") <= 0) {
+    src.fail(limit, "joint '" + element_name(joint) +
+                        "' needs a positive velocity (no-load speed), got " +
+                        limit->Attribute("velocity"));
   }
   if (attr_double(src, limit, "lower") >= attr_double(src, limit, "upper")) {
     src.fail(limit, "joint '" + element_name(joint) + "' has lower >= upper");

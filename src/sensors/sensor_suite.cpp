@@ -34,7 +34,8 @@ SensorSuite::SensorSuite(const RobotModel& model, const SensorsConfig& config, s
     : model_(model), config_(config), layout_(JointLayout::from(model)), rng_(seed) {
   for (int leg = 0; leg < kLegs; ++leg) {
     fc_[leg] = find_sensor(model, std::string("fc_") + leg_name(leg), SensorType::kContact);
-    ir_[leg] = find_sensor(model, std::string("ir_") + leg_name(leg), SensorType::kInfrared);
+    ir_[leg] = *find_sensor(model, std::string("ir_") + leg_name(leg), SensorType::kInfrared);
+    if (config.ir_range_m > 0) ir_[leg].range_max = config.ir_range_m;
   }
   us_[0] = find_sensor(model, "us_left", SensorType::kUltrasonic);
   us_[1] = find_sensor(model, "us_right", SensorType::kUltrasonic);
@@ -50,7 +51,7 @@ SensorFrame SensorSuite::read(const World& world) {
   for (int leg = 0; leg < kLegs; ++leg) {
     f.foot_force[leg] = foot_contact_force(world, *fc_[leg]);
     f.fc[leg] = foot_contact_signal(f.foot_force[leg], fc_[leg]->threshold_n);
-    f.ir[leg] = add_noise(infrared_reading(world, *ir_[leg]), a, 0, 1, rng_);
+    f.ir[leg] = add_noise(infrared_reading(world, ir_[leg]), a, 0, 1, rng_);
   }
   for (int k = 0; k < 2; ++k)
     f.us[k] = add_noise(ultrasonic_reading(world, *us_[k]), a, 0, 1, rng_);

@@ -6,4 +6,8 @@ const char* to_string(StepMethod m) {
   return m == StepMethod::kQuickStep ? "quickstep" : "worldstep";
 }
 
+const char* to_string(ServoModel m) {
+  return m == ServoModel::kIdeal ? "ideal" : "torque_speed";
+}
+
 }  // namespace amosclimb

@@ -18,4 +18,24 @@ double servo_torque_limit(double error, const ServoConfig& servo, double effort)
   return std::min(effort, servo.holding + servo.stiffness * std::abs(error));
 }
 
+double stall_torque(const Joint& joint, const ServoConfig& servo) {
+  return joint.effort * servo.effort_scale;
+}
+
+MotorSetting servo_motor(double target, double angle, const Joint& joint, const ServoConfig& servo,
+                         double dt) {
+  const double stall = stall_torque(joint, servo);
+  MotorSetting m;
+  m.velocity = servo_velocity(target, angle, servo.gain, joint.velocity, dt);
+  m.max_torque = servo_torque_limit(target - angle, servo, stall);
+  // the soft row: torque = (velocity - omega) / cfm, zero at the commanded speed
+  if (servo.model == ServoModel::kTorqueSpeed) m.cfm = joint.velocity / stall;
+  return m;
+}
+
+double torque_speed_limit(double omega, double stall, double no_load) {
+  if (omega <= 0) return stall;
+  return stall * std::max(0.0, 1.0 - omega / no_load);
+}
+
 }  // namespace amosclimb

@@ -173,8 +173,10 @@ struct World::Impl {
       const Link& l = model.links[i];
       dBodyID b = dBodyCreate(world);
       dMass m;
-      dMassSetParameters(&m, l.mass, 0, 0, 0, l.inertia(0, 0), l.inertia(1, 1), l.inertia(2, 2),
-                         l.inertia(0, 1), l.inertia(0, 2), l.inertia(1, 2));
+      const double k = config.mass_scale;
+      const Mat3 in = k * l.inertia;
+      dMassSetParameters(&m, k * l.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2),
+                         in(1, 2));
       dBodySetMass(b, &m);
       bodies.push_back(b);
       com_offsets.push_back(l.com);
@@ -217,7 +219,7 @@ struct World::Impl {
       dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
       dJointSetHingeParam(h, dParamLoStop, jt.lower);
       dJointSetHingeParam(h, dParamHiStop, jt.upper);
-      dJointSetHingeParam(h, dParamFMax, jt.effort);
+      dJointSetHingeParam(h, dParamFMax, stall_torque(jt, servo));
       dJointSetHingeParam(h, dParamVel, 0.0);
       dJointSetFeedback(h, &hinge_feedback[j]);
       hinges.push_back(h);
@@ -273,12 +275,12 @@ struct World::Impl {
 
   void apply_servos() {
     for (size_t j = 0; j < hinges.size(); ++j) {
-      const Joint& jt = model.joints[j];
       const double angle = dJointGetHingeAngle(hinges[j]);
-      const double v = servo_velocity(targets[j], angle, servo.gain, jt.velocity, config.dt);
-      dJointSetHingeParam(hinges[j], dParamVel, v);
-      dJointSetHingeParam(hinges[j], dParamFMax,
-                          servo_torque_limit(targets[j] - angle, servo, jt.effort));
+      const MotorSetting m = servo_motor(targets[j], angle, model.joints[j], servo, config.dt);
+      dJointSetHingeParam(hinges[j], dParamVel, m.velocity);
+      dJointSetHingeParam(hinges[j], dParamFMax, m.max_torque);
+      // the ideal motor keeps the world's (rigid) cfm
+      if (m.cfm > 0) dJointSetHingeParam(hinges[j], dParamCFM, m.cfm);
     }
   }
 

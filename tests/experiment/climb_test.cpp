@@ -19,7 +19,10 @@ double kEdge = 0.0, kHeight = 0.0;
 const ClimbTrace& climb() {
   static const ClimbTrace trace = [] {
     const RobotModel m = load_urdf(test::amos2_urdf());
-    const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"));
+    // the paper sweep's sensor noise: without it this one trial reaches the top after a
+    // short rearing (3.3 deg with the torque-speed servo); seeds 1-4 with it rear 6-11 deg
+    const Scenario s =
+        load_scenario(test::source_path("scenarios/step_13cm.yaml"), {"sensors.noise=0.02"});
     kEdge = s.step->distance;
     kHeight = s.step->height;
     const ClimbTrace t = test::record_trial(m, s, 1);

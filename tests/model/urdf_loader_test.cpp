@@ -121,6 +121,18 @@ TEST(UrdfLoader, JointWithoutEffortLimit) {
             "robot.urdf:11: error: joint 'j' has no effort limit");
 }
 
+TEST(UrdfLoader, ServoWithoutNoLoadSpeedNamesTheLine) {
+  EXPECT_EQ(
+      error_of(minimal("1", "0.01", R"(<limit lower="-1" upper="1" effort="2" velocity="0"/>)")),
+      "robot.urdf:11: error: joint 'j' needs a positive velocity (no-load speed), got 0");
+}
+
+TEST(UrdfLoader, ServoWithoutStallTorqueNamesTheLine) {
+  EXPECT_EQ(
+      error_of(minimal("1", "0.01", R"(<limit lower="-1" upper="1" effort="-2.9" velocity="6"/>)")),
+      "robot.urdf:11: error: joint 'j' needs a positive effort (stall torque), got -2.9");
+}
+
 TEST(UrdfLoader, MinimalModelLoads) {
   const RobotModel m = parse_urdf(minimal("1", "0.01", kLimit), "robot.urdf");
   EXPECT_EQ(m.joints.size(), 1u);

@@ -90,14 +90,33 @@ TEST(ServoInWorld, FullEffortServoReadsTheStaticTorqueExactly) {
   World w(m, WorldConfig{}, stiff, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
   w.set_targets({0.0});
   for (int i = 0; i < 600; ++i) w.step();
-  EXPECT_NEAR(w.joint_torque(0), 0.2 * 9.81 * 0.5, 1e-3);  // m g r through joint feedback
+  // m g r cos(angle) through joint feedback (the torque-speed servo sags a little)
+  EXPECT_NEAR(w.joint_torque(0), 0.2 * 9.81 * 0.5 * std::cos(w.joint_angle(0)), 1e-4);
+}
+
+// the torque-speed servo holds a load at the error where its line gives the load's torque:
+// stall / no_load * gain * error = m g r
+TEST(ServoInWorld, TorqueSpeedServoHoldsAtTheErrorItsLinePredicts) {
+  std::string xml = kArm;
+  xml.replace(xml.find("<mass value=\"1.0\"/>"), 19, "<mass value=\"0.2\"/>");
+  const RobotModel m = parse_urdf(xml, "arm.urdf");
+  const ServoConfig s;
+  World w(m, WorldConfig{}, s, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
+  w.set_targets({0.0});
+  for (int i = 0; i < 400; ++i) w.step();
+  const double load = 0.2 * 9.81 * 0.5;
+  const double error = load * m.joints[0].velocity / (m.joints[0].effort * s.gain);
+  EXPECT_NEAR(-w.joint_angle(0), error, 0.05 * error);
+  EXPECT_NEAR(w.joint_torque(0), load * std::cos(w.joint_angle(0)), 1e-3);
 }
 
 TEST(ServoInWorld, LightLoadIsHeldAtTheTarget) {
   std::string xml = kArm;
   xml.replace(xml.find("<mass value=\"1.0\"/>"), 19, "<mass value=\"0.2\"/>");
   const RobotModel m = parse_urdf(xml, "arm.urdf");
-  World w(m, WorldConfig{}, ServoConfig{}, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
+  ServoConfig ideal;
+  ideal.model = ServoModel::kIdeal;
+  World w(m, WorldConfig{}, ideal, {}, Pose{Vec3(0, 0, 0.1), Quat::Identity()}, {0.0});
   w.set_targets({0.0});
   for (int i = 0; i < 400; ++i) w.step();
   // the compliant servo jitters by a fraction of a degree: average over a second

@@ -32,6 +32,10 @@ struct OutcomeConfig {
   double settle_s = 1.0;           // on top for this long: climbed
   double stuck_window_s = 30.0;    // no progress within this window: stuck
   double stuck_progress_m = 0.02;  // progress of the trunk x that counts
+  // climbed also needs, throughout the settle time: every foot's last stance on the top within
+  // this height of it [m], and the feet carrying this share of the weight on average [-]
+  double foot_height_tolerance_m = 0.01;
+  double weight_fraction = 0.9;
 };
 
 struct Scenario {

@@ -32,6 +32,7 @@ struct TrialRecord {
   std::uint64_t seed = 0;
   Outcome outcome = Outcome::kTimeout;
   std::string message;
+  std::string reason;
   double time_to_climb_s = -1.0;
   double max_pitch_deg = 0.0;
   double max_backbone_deg = 0.0;
@@ -39,6 +40,8 @@ struct TrialRecord {
   double max_torque_ratio = 0.0;
   std::string max_torque_joint;
   double max_stop_torque_ratio = 0.0;
+  double max_joint_power_w = 0.0;
+  double max_drive_power_w = 0.0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;

@@ -18,6 +18,7 @@ class World;
 struct TrialResult {
   Outcome outcome = Outcome::kCompleted;
   std::string message;
+  std::string reason;  // a step trial not climbed: the climb condition missing at the end
   std::uint64_t seed = 0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
@@ -27,6 +28,8 @@ struct TrialResult {
   std::string max_torque_joint;
   double max_stop_torque_ratio = 0.0;  // torque while a joint leaned on its mechanical stop
   std::string max_stop_torque_joint;
+  double max_joint_power_w = 0.0;     // largest |torque x joint speed|, joints within their range
+  double max_drive_power_w = 0.0;     // the same where the torque drives the motion (motor output)
   double trunk_height_m = 0.0;        // final rear trunk origin height
   double trunk_height_drift_m = 0.0;  // max - min after 2 s of settling
   double max_foot_sink_m = 0.0;       // deepest foot penetration into the ground

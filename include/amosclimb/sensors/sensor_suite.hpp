@@ -12,6 +12,7 @@ namespace amosclimb {
 
 struct SensorsConfig {
   double noise = 0.0;  // uniform noise amplitude on every normalised channel (and rad on angles)
+  double ir_range_m = 0.0;  // infrared range for every leg [m]; 0 = the urdf's
 };
 
 // controller joint order -> model joint index, built once per model
@@ -31,7 +32,7 @@ class SensorSuite {
   SensorsConfig config_;
   JointLayout layout_;
   std::array<const Sensor*, kLegs> fc_{};
-  std::array<const Sensor*, kLegs> ir_{};
+  std::array<Sensor, kLegs> ir_{};  // copies: the range may be the scenario's
   std::array<const Sensor*, 2> us_{};
   Rng rng_;
 };

@@ -25,6 +25,7 @@ struct WorldConfig {
   double erp = 0.2;                  // joint error reduction per step [-]
   double cfm = 1e-6;                 // joint constraint force mixing [-]
   ContactConfig contact;
+  double mass_scale = 1.0;  // every link's mass and inertia times this [-] (robot.mass_scale)
 };
 
 // a solid box on the ground (the steps and walls of a scenario)
@@ -36,16 +37,27 @@ struct BoxObstacle {
   double friction = 1.5;             // mu against the robot [-]
 };
 
-// position servo: velocity command v = gain * (target - angle), within the joint's speed limit,
-// torque within the joint's effort limit
-// torque within min(effort, holding + stiffness * |error|): compliant near the target
+// which servo law drives the joints
+enum class ServoModel {
+  kTorqueSpeed,  // dc motor: torque falls linearly from stall at rest to zero at no-load speed
+  kIdeal,        // the old velocity motor: full effort at any speed (a stronger variant)
+};
+
+// position servo: velocity command v = gain * (target - angle), within the joint's no-load
+// speed and never past the target in a step; torque within min(stall, holding + stiffness *
+// |error|) (compliant near the target). torque_speed adds the motor line: the torque is
+// stall / no_load * (v - omega), so when driving it never exceeds stall * (1 - |omega| / no_load);
+// braking stays within the stall torque. stall = urdf effort, no_load = urdf velocity.
 struct ServoConfig {
-  double gain = 40.0;  // velocity per position error [1/s]
+  ServoModel model = ServoModel::kTorqueSpeed;
+  double gain = 100.0;  // velocity per position error [1/s]
   double stiffness =
       60.0;  // torque per position error [N m/rad] (2.9 N m at 2.8 deg); 0 = full effort
-  double holding = 0.2;  // torque available at zero error [N m]
+  double holding = 0.2;       // torque available at zero error [N m]
+  double effort_scale = 1.0;  // every joint's stall torque = urdf effort times this [-]
 };
 
 const char* to_string(StepMethod m);
+const char* to_string(ServoModel m);
 
 }  // namespace amosclimb

@@ -17,6 +17,7 @@ std::string record_to_json(const TrialRecord& r) {
   j["seed"] = r.seed;
   j["outcome"] = to_string(r.outcome);
   j["message"] = r.message;
+  j["reason"] = r.reason;
   j["time_to_climb_s"] = r.time_to_climb_s;
   j["max_pitch_deg"] = r.max_pitch_deg;
   j["max_backbone_deg"] = r.max_backbone_deg;
@@ -24,6 +25,8 @@ std::string record_to_json(const TrialRecord& r) {
   j["max_torque_ratio"] = r.max_torque_ratio;
   j["max_torque_joint"] = r.max_torque_joint;
   j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
+  j["max_joint_power_w"] = r.max_joint_power_w;
+  j["max_drive_power_w"] = r.max_drive_power_w;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor;
@@ -48,6 +51,7 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
           located(source, 0, "unknown outcome '" + j.at("outcome").get<std::string>() + "'"));
     }
     r.message = j.value("message", "");
+    r.reason = j.value("reason", "");
     r.time_to_climb_s = j.value("time_to_climb_s", -1.0);
     r.max_pitch_deg = j.value("max_pitch_deg", 0.0);
     r.max_backbone_deg = j.value("max_backbone_deg", 0.0);
@@ -55,6 +59,8 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
     r.max_torque_ratio = j.value("max_torque_ratio", 0.0);
     r.max_torque_joint = j.value("max_torque_joint", "");
     r.max_stop_torque_ratio = j.value("max_stop_torque_ratio", 0.0);
+    r.max_joint_power_w = j.value("max_joint_power_w", 0.0);
+    r.max_drive_power_w = j.value("max_drive_power_w", 0.0);
     r.sim_time_s = j.value("sim_time_s", 0.0);
     r.wall_time_s = j.value("wall_time_s", 0.0);
     r.real_time_factor = j.value("real_time_factor", 0.0);

@@ -73,6 +73,7 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["scenario"] = scenario_name;
   j["outcome"] = to_string(r.outcome);
   if (!r.message.empty()) j["message"] = r.message;
+  if (!r.reason.empty()) j["reason"] = r.reason;
   j["seed"] = r.seed;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
@@ -82,6 +83,8 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["max_torque_joint"] = r.max_torque_joint;
   j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
   j["max_stop_torque_joint"] = r.max_stop_torque_joint;
+  j["max_joint_power_w"] = r.max_joint_power_w;
+  j["max_drive_power_w"] = r.max_drive_power_w;
   j["trunk_height_m"] = r.trunk_height_m;
   j["trunk_height_drift_m"] = r.trunk_height_drift_m;
   j["max_foot_sink_m"] = r.max_foot_sink_m;

@@ -80,6 +80,8 @@ void read_robot(StrictMap m, Scenario& s) {
   s.robot.z = start.number("z", -1.0);
   s.robot.yaw = start.number("yaw_deg", 0.0) * kDeg;
   start.finish();
+  s.world.mass_scale = m.positive("mass_scale", s.world.mass_scale);
+  if (s.world.mass_scale < 0.5 || s.world.mass_scale > 2) m.fail("mass_scale", "must be 0.5..2");
   m.finish();
 }
 
@@ -186,12 +188,35 @@ void read_controller(StrictMap m, ControllerConfig& c) {
   m.finish();
 }
 
+void read_servo(StrictMap m, ServoConfig& c) {
+  c.model = m.choice("model", "torque_speed", {"torque_speed", "ideal"}) == "ideal"
+                ? ServoModel::kIdeal
+                : ServoModel::kTorqueSpeed;
+  c.gain = m.positive("gain", c.gain);
+  c.stiffness = m.non_negative("stiffness", c.stiffness);
+  c.holding = m.non_negative("holding", c.holding);
+  c.effort_scale = m.positive("effort_scale", c.effort_scale);
+  if (c.effort_scale < 0.25 || c.effort_scale > 4) m.fail("effort_scale", "must be 0.25..4");
+  m.finish();
+}
+
+void read_sensors(StrictMap m, SensorsConfig& c) {
+  c.noise = m.non_negative("noise", c.noise);
+  c.ir_range_m = m.non_negative("ir_range_m", c.ir_range_m);
+  if (c.ir_range_m > 0.2) m.fail("ir_range_m", "must be at most 0.2 m (0 = the urdf's range)");
+  m.finish();
+}
+
 void read_outcome(StrictMap m, OutcomeConfig& o) {
   o.flip_deg = m.positive("flip_deg", o.flip_deg);
   if (o.flip_deg > 89) m.fail("flip_deg", "must be below 90 deg");
   o.settle_s = m.non_negative("settle_s", o.settle_s);
   o.stuck_window_s = m.positive("stuck_window_s", o.stuck_window_s);
   o.stuck_progress_m = m.non_negative("stuck_progress_m", o.stuck_progress_m);
+  o.foot_height_tolerance_m = m.positive("foot_height_tolerance_m", o.foot_height_tolerance_m);
+  if (o.foot_height_tolerance_m > 0.03) m.fail("foot_height_tolerance_m", "must be at most 0.03 m");
+  o.weight_fraction = m.positive("weight_fraction", o.weight_fraction);
+  if (o.weight_fraction < 0.5 || o.weight_fraction > 1) m.fail("weight_fraction", "must be 0.5..1");
   m.finish();
 }
 
@@ -217,14 +242,8 @@ Scenario parse_scenario(const std::string& text, const std::string& path,
   if (s.duration > 1e5) top.fail("duration", "must be at most 100000 s");
   read_world(top.map("world"), s);
   read_robot(top.map("robot"), s);
-  StrictMap servo = top.map("servo");
-  s.servo.gain = servo.positive("gain", s.servo.gain);
-  s.servo.stiffness = servo.non_negative("stiffness", s.servo.stiffness);
-  s.servo.holding = servo.non_negative("holding", s.servo.holding);
-  servo.finish();
-  StrictMap sensors = top.map("sensors");
-  s.sensors.noise = sensors.non_negative("noise", s.sensors.noise);
-  sensors.finish();
+  read_servo(top.map("servo"), s.servo);
+  read_sensors(top.map("sensors"), s.sensors);
   read_controller(top.map("controller"), s.controller);
   read_outcome(top.map("outcome"), s.outcome);
   top.finish();
