@@ -65,7 +65,7 @@ std::string climb_missing_now(const ClimbView& v, const StepObstacle& s, const O
 
 std::string weight_missing(double mean_fraction, const OutcomeConfig& o) {
   if (mean_fraction >= o.weight_fraction) return "";
-  return "feet carried " + std::to_string(static_cast<int>(std::lround(100.0 * mean_fraction))) +
+  return "feet carried " + std::to_string(static_cast<int>(std::floor(100.0 * mean_fraction))) +
          " % of the weight";
 }
 

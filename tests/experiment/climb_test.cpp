@@ -39,6 +39,9 @@ TEST(Climb13cm, ClimbsWithinTheServoLimits) {
   const auto& t = climb();
   EXPECT_EQ(t.result.outcome, Outcome::kClimbed) << t.result.message;
   EXPECT_LE(t.result.max_torque_ratio, 1.0 + 1e-9);
+  // the motors' output stays under the torque-speed line's peak, stall x no-load / 4
+  EXPECT_LE(t.result.max_drive_power_w, 1.05 * 2.9 * 6.16 / 4);
+  EXPECT_EQ(t.result.reason, "");
   EXPECT_LE(t.result.max_stop_torque_ratio, 1.0);  // no joint forced hard onto its stop either
   EXPECT_GT(t.result.com_elevation_m, 0.10);
 }

@@ -1,0 +1,113 @@
+// the strict climb decision on constructed end states, and its scenario keys.
+#include "experiment/observer.hpp"
+
+#include <gtest/gtest.h>
+
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/scenario.hpp"
+
+namespace amosclimb {
+namespace {
+
+// a 13 cm step whose front face stands at x = 0.75 m
+StepObstacle step13() {
+  StepObstacle s;
+  s.height = 0.13;
+  s.distance = 0.75;
+  return s;
+}
+
+// every foot's last stance on the top, 10-35 cm beyond the edge
+ClimbView proper_finish() {
+  ClimbView v;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    v.feet[leg].has_stance = true;
+    v.feet[leg].stance = Vec3(0.85 + 0.05 * (leg % 3), leg < 3 ? -0.18 : 0.18, 0.1302);
+  }
+  return v;
+}
+
+TEST(StrictClimb, ProperFinishIsClimbed) {
+  EXPECT_EQ(climb_missing_now(proper_finish(), step13(), OutcomeConfig{}), "");
+  EXPECT_EQ(weight_missing(0.97, OutcomeConfig{}), "");
+}
+
+TEST(StrictClimb, HindFootOnTheFaceIsNotClimbed) {
+  ClimbView v = proper_finish();
+  v.feet[5].stance = Vec3(0.738, 0.18, 0.06);  // L3 pressed against the face
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
+            "hind foot L3 last stance on the step face");
+}
+
+TEST(StrictClimb, FootBelowTheTopBeyondTheToleranceIsNotClimbed) {
+  ClimbView v = proper_finish();
+  v.feet[2].stance = Vec3(0.76, -0.18, 0.115);  // R3 on the edge corner, 1.5 cm low
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
+            "hind foot R3 last stance 1.5 cm below the top");
+  OutcomeConfig lenient;
+  lenient.foot_height_tolerance_m = 0.02;
+  EXPECT_EQ(climb_missing_now(v, step13(), lenient), "");
+}
+
+TEST(StrictClimb, FootOnTheLowerGroundIsNotClimbed) {
+  ClimbView v = proper_finish();
+  v.feet[1].stance = Vec3(0.70, -0.18, 0.0);
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
+            "middle foot R2 last stance on the lower ground");
+  v = proper_finish();
+  v.feet[4].touches_ground = true;  // its shin touches the ground below
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
+            "middle foot L2 touches the lower ground");
+}
+
+TEST(StrictClimb, BellyRestingWhileTheFeetCarryHalfIsNotClimbed) {
+  EXPECT_EQ(climb_missing_now(proper_finish(), step13(), OutcomeConfig{}), "");
+  EXPECT_EQ(weight_missing(0.5, OutcomeConfig{}), "feet carried 50 % of the weight");
+  EXPECT_EQ(weight_missing(0.899, OutcomeConfig{}), "feet carried 89 % of the weight");
+}
+
+TEST(StrictClimb, TrunkStillOverTheEdgeComesFirst) {
+  ClimbView v = proper_finish();
+  v.trunk_missing = "the rear trunk segment is not wholly over the step";
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}), v.trunk_missing);
+}
+
+TEST(StrictClimb, FootThatNeverTouchedIsNotClimbed) {
+  ClimbView v = proper_finish();
+  v.feet[0].has_stance = false;
+  EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
+            "front foot R1 has not touched anything");
+}
+
+std::string load_error(const std::vector<std::string>& sets) {
+  const std::string text = "world:\n  step_obstacle:\n    height: 0.13\nrobot:\n  urdf: x.urdf\n";
+  try {
+    parse_scenario(text, "s.yaml", sets);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioKeys, OutcomeTolerancesAreRangeChecked) {
+  EXPECT_EQ(load_error({"outcome.weight_fraction=0.95", "outcome.foot_height_tolerance_m=0.02"}),
+            "");
+  EXPECT_EQ(load_error({"outcome.weight_fraction=1.2"}),
+            "s.yaml:1:1: error: 'outcome.weight_fraction' must be 0.5..1");
+  EXPECT_EQ(load_error({"outcome.foot_height_tolerance_m=0.05"}),
+            "s.yaml:1:1: error: 'outcome.foot_height_tolerance_m' must be at most 0.03 m");
+}
+
+TEST(ScenarioKeys, RobustnessKeysAreRangeChecked) {
+  EXPECT_EQ(load_error({"robot.mass_scale=1.15", "servo.effort_scale=0.8276",
+                        "sensors.ir_range_m=0.013", "servo.model=ideal"}),
+            "");
+  EXPECT_EQ(load_error({"robot.mass_scale=3"}),
+            "s.yaml:1:1: error: 'robot.mass_scale' must be 0.5..2");
+  EXPECT_NE(load_error({"servo.model=perfect"}).find("'servo.model'"), std::string::npos);
+  EXPECT_EQ(load_error({"sensors.ir_range_m=0.5"}),
+            "s.yaml:1:1: error: 'sensors.ir_range_m' must be at most 0.2 m (0 = the urdf's range)");
+}
+
+}  // namespace
+}  // namespace amosclimb
