@@ -13,6 +13,9 @@ namespace {
 constexpr double kRad2Deg = 180.0 / M_PI;
 constexpr double kSettle = 2.0;       // [s] before standing metrics count
 constexpr double kTouchForce = 0.05;  // [N] a foot force that counts as touching
+constexpr double kLoadedForce = 2.0;  // [N] a foot force whose friction use is counted
+constexpr double kFrictionBin = 0.01;
+constexpr int kFrictionBins = 300;  // ratios 0 .. 3
 
 const char* leg_role(int leg) {
   static const char* roles[] = {"front", "middle", "hind"};
@@ -93,6 +96,7 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   weight_n_ = model.total_mass() * scenario.world.mass_scale * scenario.world.gravity.norm();
   const long hold_steps = std::max(1L, std::lround(scenario.outcome.settle_s / scenario.world.dt));
   weight_share_.assign(static_cast<size_t>(hold_steps), 0.0);
+  friction_bins_.assign(kFrictionBins, 0);
   const Pose p = world.link_pose(rear_);
   start_pos_ = p.position;
   start_yaw_ = yaw_of(p);
@@ -135,7 +139,7 @@ void TrialObserver::on_control(const World& world, const SensorFrame& f) {
 void TrialObserver::on_step(const World& world) {
   const double t = world.time();
   observe_torques(world);
-  if (scenario_.step) observe_feet(world);
+  observe_feet(world);
   for (int tib : tibias_)
     r_.max_foot_sink_m = std::max(r_.max_foot_sink_m, -world.sphere_clearance(tib));
   if ((world.link_contacts(rear_) | world.link_contacts(front_)) & kTouchGround) {
@@ -212,6 +216,8 @@ void TrialObserver::observe_feet(const World& world) {
     const int tib = tibias_[leg];
     const double force = world.shape_normal_force(tib, foot_shapes_[leg]);
     carried += force;
+    if (force > kLoadedForce)
+      count_friction(world.shape_tangential_force(tib, foot_shapes_[leg]) / force);
     FootView& f = feet_[leg];
     f.touches_ground = (world.link_contacts(tib) & kTouchGround) != 0;
     if (force <= kTouchForce) continue;
@@ -221,6 +227,24 @@ void TrialObserver::observe_feet(const World& world) {
   weight_share_[weight_next_] = weight_n_ > 0 ? carried / weight_n_ : 0.0;
   weight_next_ = (weight_next_ + 1) % weight_share_.size();
   weight_count_ = std::min(weight_count_ + 1, weight_share_.size());
+}
+
+void TrialObserver::count_friction(double ratio) {
+  r_.foot_friction_max = std::max(r_.foot_friction_max, ratio);
+  const int bin = std::clamp(static_cast<int>(ratio / kFrictionBin), 0, kFrictionBins - 1);
+  ++friction_bins_[bin];
+}
+
+// the 95th percentile of the counted ratios (upper bin edge)
+double TrialObserver::friction_p95() const {
+  long total = 0;
+  for (long n : friction_bins_) total += n;
+  long seen = 0;
+  for (int b = 0; b < kFrictionBins && total > 0; ++b) {
+    seen += friction_bins_[b];
+    if (seen >= 0.95 * total) return (b + 1) * kFrictionBin;
+  }
+  return 0.0;
 }
 
 double TrialObserver::mean_weight_share() const {
@@ -309,6 +333,7 @@ TrialResult TrialObserver::finish(const World& world) {
   r.sim_time_s = world.time();
   if (!decided_) r.outcome = scenario_.step ? Outcome::kTimeout : Outcome::kCompleted;
   if (r.outcome == Outcome::kNumericalFailure) return r;
+  r.foot_friction_p95 = friction_p95();
   if (scenario_.step && r.outcome != Outcome::kClimbed) {
     r.reason = climb_missing_now(climb_view(world), *scenario_.step, scenario_.outcome);
     if (r.reason.empty()) r.reason = weight_missing(mean_weight_share(), scenario_.outcome);

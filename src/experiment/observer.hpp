@@ -49,6 +49,8 @@ class TrialObserver {
   std::string trunk_missing(const World& world) const;
   void observe_feet(const World& world);
   double mean_weight_share() const;
+  void count_friction(double ratio);
+  double friction_p95() const;
   Vec3 foot_centre(const World& world, int leg) const;
   ClimbView climb_view(const World& world) const;
   double pitch_deg(const World& world) const;
@@ -65,8 +67,9 @@ class TrialObserver {
   std::array<FootView, kLegs> feet_;
   std::vector<double> weight_share_;  // ring of the feet's weight share over the settle time
   size_t weight_next_ = 0, weight_count_ = 0;
-  double weight_n_ = 0.0;           // the robot's weight [N]
-  std::vector<double> prev_angle_;  // joint angles when the current step began
+  double weight_n_ = 0.0;            // the robot's weight [N]
+  std::vector<long> friction_bins_;  // histogram of the loaded feet's tangential / normal
+  std::vector<double> prev_angle_;   // joint angles when the current step began
   TrialResult r_;
   bool decided_ = false;
   Vec3 start_pos_;

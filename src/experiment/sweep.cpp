@@ -70,6 +70,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   rec.max_stop_torque_ratio = r.max_stop_torque_ratio;
   rec.max_joint_power_w = r.max_joint_power_w;
   rec.max_drive_power_w = r.max_drive_power_w;
+  rec.foot_friction_p95 = r.foot_friction_p95;
+  rec.foot_friction_max = r.foot_friction_max;
   rec.sim_time_s = r.sim_time_s;
   rec.wall_time_s = r.wall_time_s;
   rec.real_time_factor = r.real_time_factor;

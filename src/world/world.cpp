@@ -88,7 +88,8 @@ struct World::Impl {
   std::vector<double> targets;
   std::vector<dJointFeedback> foot_feedback;
   std::vector<FootFeedback> foot_records;
-  std::vector<std::vector<double>> shape_force;  // [link][shape]
+  std::vector<std::vector<double>> shape_force;       // [link][shape]
+  std::vector<std::vector<double>> shape_tangential;  // [link][shape]
   std::vector<unsigned> contact_flags;
   double time = 0.0;
 
@@ -168,6 +169,7 @@ struct World::Impl {
     for (const auto& l : model.links) total_shapes += l.shapes.size();
     robot_tags.reserve(total_shapes);
     shape_force.resize(model.links.size());
+    shape_tangential.resize(model.links.size());
     contact_flags.assign(model.links.size(), 0u);
     for (size_t i = 0; i < model.links.size(); ++i) {
       const Link& l = model.links[i];
@@ -182,6 +184,7 @@ struct World::Impl {
       com_offsets.push_back(l.com);
       set_body_pose(static_cast<int>(i), zero[i]);
       shape_force[i].assign(l.shapes.size(), 0.0);
+      shape_tangential[i].assign(l.shapes.size(), 0.0);
       for (size_t k = 0; k < l.shapes.size(); ++k)
         add_shape(static_cast<int>(i), static_cast<int>(k));
     }
@@ -305,11 +308,14 @@ struct World::Impl {
 
   void read_foot_forces() {
     for (auto& forces : shape_force) std::fill(forces.begin(), forces.end(), 0.0);
+    for (auto& forces : shape_tangential) std::fill(forces.begin(), forces.end(), 0.0);
     for (int i = 0; i < feedback_count; ++i) {
       const auto& r = foot_records[i];
       const dJointFeedback& fb = foot_feedback[i];
       const Vec3 f = r.foot_is_body1 ? to_vec(fb.f1) : to_vec(fb.f2);
-      shape_force[r.link][r.shape] += std::abs(f.dot(r.normal));
+      const double normal = f.dot(r.normal);
+      shape_force[r.link][r.shape] += std::abs(normal);
+      shape_tangential[r.link][r.shape] += (f - normal * r.normal).norm();
     }
   }
 
@@ -450,6 +456,14 @@ double World::shape_normal_force(int link, const std::string& shape) const {
   const auto& shapes = impl_->model.links[link].shapes;
   for (size_t k = 0; k < shapes.size(); ++k) {
     if (shapes[k].name == shape) return impl_->shape_force[link][k];
+  }
+  return 0.0;
+}
+
+double World::shape_tangential_force(int link, const std::string& shape) const {
+  const auto& shapes = impl_->model.links[link].shapes;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    if (shapes[k].name == shape) return impl_->shape_tangential[link][k];
   }
   return 0.0;
 }

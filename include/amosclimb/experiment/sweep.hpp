@@ -42,6 +42,8 @@ struct TrialRecord {
   double max_stop_torque_ratio = 0.0;
   double max_joint_power_w = 0.0;
   double max_drive_power_w = 0.0;
+  double foot_friction_p95 = 0.0;
+  double foot_friction_max = 0.0;
   double sim_time_s = 0.0;
   double wall_time_s = 0.0;
   double real_time_factor = 0.0;

@@ -28,8 +28,12 @@ struct TrialResult {
   std::string max_torque_joint;
   double max_stop_torque_ratio = 0.0;  // torque while a joint leaned on its mechanical stop
   std::string max_stop_torque_joint;
-  double max_joint_power_w = 0.0;     // largest |torque x joint speed|, joints within their range
-  double max_drive_power_w = 0.0;     // the same where the torque drives the motion (motor output)
+  double max_joint_power_w = 0.0;  // largest |torque x joint speed|, joints within their range
+  double max_drive_power_w = 0.0;  // the same where the torque drives the motion (motor output)
+  // friction the feet used: tangential / normal force of loaded feet (normal > 2 N), the 95th
+  // percentile and the largest over feet and physics steps [-]
+  double foot_friction_p95 = 0.0;
+  double foot_friction_max = 0.0;
   double trunk_height_m = 0.0;        // final rear trunk origin height
   double trunk_height_drift_m = 0.0;  // max - min after 2 s of settling
   double max_foot_sink_m = 0.0;       // deepest foot penetration into the ground

@@ -56,6 +56,8 @@ class World {
   Vec3 robot_com() const;
   // normal force on a named collision shape over the last step [N]
   double shape_normal_force(int link, const std::string& shape) const;
+  // friction force on it: the sum of the contact points' tangential force magnitudes [N]
+  double shape_tangential_force(int link, const std::string& shape) const;
   unsigned link_contacts(int link) const;  // ContactFlags of the last step
   // lowest point of a link's sphere shapes relative to the ground below it [m] (negative = sunk)
   double sphere_clearance(int link) const;

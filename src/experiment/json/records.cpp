@@ -27,6 +27,8 @@ std::string record_to_json(const TrialRecord& r) {
   j["max_stop_torque_ratio"] = r.max_stop_torque_ratio;
   j["max_joint_power_w"] = r.max_joint_power_w;
   j["max_drive_power_w"] = r.max_drive_power_w;
+  j["foot_friction_p95"] = r.foot_friction_p95;
+  j["foot_friction_max"] = r.foot_friction_max;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor;
@@ -61,6 +63,8 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
     r.max_stop_torque_ratio = j.value("max_stop_torque_ratio", 0.0);
     r.max_joint_power_w = j.value("max_joint_power_w", 0.0);
     r.max_drive_power_w = j.value("max_drive_power_w", 0.0);
+    r.foot_friction_p95 = j.value("foot_friction_p95", 0.0);
+    r.foot_friction_max = j.value("foot_friction_max", 0.0);
     r.sim_time_s = j.value("sim_time_s", 0.0);
     r.wall_time_s = j.value("wall_time_s", 0.0);
     r.real_time_factor = j.value("real_time_factor", 0.0);

@@ -85,6 +85,8 @@ std::string trial_result_json(const TrialResult& r, const std::string& scenario_
   j["max_stop_torque_joint"] = r.max_stop_torque_joint;
   j["max_joint_power_w"] = r.max_joint_power_w;
   j["max_drive_power_w"] = r.max_drive_power_w;
+  j["foot_friction_p95"] = r.foot_friction_p95;
+  j["foot_friction_max"] = r.foot_friction_max;
   j["trunk_height_m"] = r.trunk_height_m;
   j["trunk_height_drift_m"] = r.trunk_height_drift_m;
   j["max_foot_sink_m"] = r.max_foot_sink_m;
