@@ -101,20 +101,9 @@ std::vector<std::string> trace_columns(const Scenario& s) {
   return c;
 }
 
-RobotModel scaled_model(const RobotModel& model, const ScaleConfig& scale) {
-  RobotModel m = model;
-  for (auto& l : m.links) {
-    l.mass *= scale.mass;
-    l.inertia *= scale.mass;
-  }
-  for (auto& j : m.joints) j.effort *= scale.effort;
-  return m;
-}
-
-TrialResult run_trial(const RobotModel& nominal, const Scenario& scenario, std::uint64_t seed,
+TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
                       const TrialHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const RobotModel model = scaled_model(nominal, scenario.scale);
   World::seed_solver(seed);
   SensorSuite sensors(model, scenario.sensors, seed);
   const JointLayout& layout = sensors.layout();

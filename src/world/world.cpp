@@ -88,7 +88,8 @@ struct World::Impl {
   std::vector<double> targets;
   std::vector<dJointFeedback> foot_feedback;
   std::vector<FootFeedback> foot_records;
-  std::vector<std::vector<double>> shape_force;  // [link][shape]
+  std::vector<std::vector<double>> shape_force;       // [link][shape]
+  std::vector<std::vector<double>> shape_tangential;  // [link][shape]
   std::vector<unsigned> contact_flags;
   double time = 0.0;
 
@@ -168,18 +169,22 @@ struct World::Impl {
     for (const auto& l : model.links) total_shapes += l.shapes.size();
     robot_tags.reserve(total_shapes);
     shape_force.resize(model.links.size());
+    shape_tangential.resize(model.links.size());
     contact_flags.assign(model.links.size(), 0u);
     for (size_t i = 0; i < model.links.size(); ++i) {
       const Link& l = model.links[i];
       dBodyID b = dBodyCreate(world);
       dMass m;
-      dMassSetParameters(&m, l.mass, 0, 0, 0, l.inertia(0, 0), l.inertia(1, 1), l.inertia(2, 2),
-                         l.inertia(0, 1), l.inertia(0, 2), l.inertia(1, 2));
+      const double k = config.mass_scale;
+      const Mat3 in = k * l.inertia;
+      dMassSetParameters(&m, k * l.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2),
+                         in(1, 2));
       dBodySetMass(b, &m);
       bodies.push_back(b);
       com_offsets.push_back(l.com);
       set_body_pose(static_cast<int>(i), zero[i]);
       shape_force[i].assign(l.shapes.size(), 0.0);
+      shape_tangential[i].assign(l.shapes.size(), 0.0);
       for (size_t k = 0; k < l.shapes.size(); ++k)
         add_shape(static_cast<int>(i), static_cast<int>(k));
     }
@@ -217,7 +222,7 @@ struct World::Impl {
       dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
       dJointSetHingeParam(h, dParamLoStop, jt.lower);
       dJointSetHingeParam(h, dParamHiStop, jt.upper);
-      dJointSetHingeParam(h, dParamFMax, jt.effort);
+      dJointSetHingeParam(h, dParamFMax, stall_torque(jt, servo));
       dJointSetHingeParam(h, dParamVel, 0.0);
       dJointSetFeedback(h, &hinge_feedback[j]);
       hinges.push_back(h);
@@ -273,12 +278,12 @@ struct World::Impl {
 
   void apply_servos() {
     for (size_t j = 0; j < hinges.size(); ++j) {
-      const Joint& jt = model.joints[j];
       const double angle = dJointGetHingeAngle(hinges[j]);
-      const double v = servo_velocity(targets[j], angle, servo.gain, jt.velocity, config.dt);
-      dJointSetHingeParam(hinges[j], dParamVel, v);
-      dJointSetHingeParam(hinges[j], dParamFMax,
-                          servo_torque_limit(targets[j] - angle, servo, jt.effort));
+      const MotorSetting m = servo_motor(targets[j], angle, model.joints[j], servo, config.dt);
+      dJointSetHingeParam(hinges[j], dParamVel, m.velocity);
+      dJointSetHingeParam(hinges[j], dParamFMax, m.max_torque);
+      // the ideal motor keeps the world's (rigid) cfm
+      if (m.cfm > 0) dJointSetHingeParam(hinges[j], dParamCFM, m.cfm);
     }
   }
 
@@ -303,11 +308,14 @@ struct World::Impl {
 
   void read_foot_forces() {
     for (auto& forces : shape_force) std::fill(forces.begin(), forces.end(), 0.0);
+    for (auto& forces : shape_tangential) std::fill(forces.begin(), forces.end(), 0.0);
     for (int i = 0; i < feedback_count; ++i) {
       const auto& r = foot_records[i];
       const dJointFeedback& fb = foot_feedback[i];
       const Vec3 f = r.foot_is_body1 ? to_vec(fb.f1) : to_vec(fb.f2);
-      shape_force[r.link][r.shape] += std::abs(f.dot(r.normal));
+      const double normal = f.dot(r.normal);
+      shape_force[r.link][r.shape] += std::abs(normal);
+      shape_tangential[r.link][r.shape] += (f - normal * r.normal).norm();
     }
   }
 
@@ -448,6 +456,14 @@ double World::shape_normal_force(int link, const std::string& shape) const {
   const auto& shapes = impl_->model.links[link].shapes;
   for (size_t k = 0; k < shapes.size(); ++k) {
     if (shapes[k].name == shape) return impl_->shape_force[link][k];
+  }
+  return 0.0;
+}
+
+double World::shape_tangential_force(int link, const std::string& shape) const {
+  const auto& shapes = impl_->model.links[link].shapes;
+  for (size_t k = 0; k < shapes.size(); ++k) {
+    if (shapes[k].name == shape) return impl_->shape_tangential[link][k];
   }
   return 0.0;
 }

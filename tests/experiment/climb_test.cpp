@@ -19,7 +19,10 @@ double kEdge = 0.0, kHeight = 0.0;
 const ClimbTrace& climb() {
   static const ClimbTrace trace = [] {
     const RobotModel m = load_urdf(test::amos2_urdf());
-    const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"));
+    // the paper sweep's sensor noise: without it this one trial reaches the top after a
+    // short rearing (3.3 deg with the torque-speed servo); seeds 1-4 with it rear 6-11 deg
+    const Scenario s =
+        load_scenario(test::source_path("scenarios/step_13cm.yaml"), {"sensors.noise=0.02"});
     kEdge = s.step->distance;
     kHeight = s.step->height;
     const ClimbTrace t = test::record_trial(m, s, 1);
@@ -36,6 +39,9 @@ TEST(Climb13cm, ClimbsWithinTheServoLimits) {
   const auto& t = climb();
   EXPECT_EQ(t.result.outcome, Outcome::kClimbed) << t.result.message;
   EXPECT_LE(t.result.max_torque_ratio, 1.0 + 1e-9);
+  // the motors' output stays under the torque-speed line's peak, stall x no-load / 4
+  EXPECT_LE(t.result.max_drive_power_w, 1.05 * 2.9 * 6.16 / 4);
+  EXPECT_EQ(t.result.reason, "");
   EXPECT_LE(t.result.max_stop_torque_ratio, 1.0);  // no joint forced hard onto its stop either
   EXPECT_GT(t.result.com_elevation_m, 0.10);
 }

@@ -33,6 +33,10 @@ struct OutcomeConfig {
   double settle_s = 1.0;           // on top for this long: climbed
   double stuck_window_s = 30.0;    // no progress within this window: stuck
   double stuck_progress_m = 0.02;  // progress of the trunk x that counts
+  // climbed also needs, throughout the settle time: every foot's last stance on the top within
+  // this height of it [m], and the feet carrying this share of the weight on average [-]
+  double foot_height_tolerance_m = 0.01;
+  double weight_fraction = 0.9;
 };
 
 // scale factors on nominal quantities (domain randomisation and robustness studies)
@@ -75,9 +79,6 @@ std::string effective_scenario_yaml(const std::string& path,
 // every scenario key with its type, unit, default and meaning, as a markdown table; the
 // defaults are those of the given scenario (the built-in ones when it is empty)
 std::string scenario_reference_markdown(const std::string& path = "");
-
-// the model with the scenario's mass and effort scales applied
-RobotModel scaled_model(const RobotModel& model, const ScaleConfig& scale);
 
 // the boxes a scenario puts into the world (obstacles plus the step)
 std::vector<BoxObstacle> scenario_boxes(const Scenario& s);

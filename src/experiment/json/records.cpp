@@ -110,6 +110,11 @@ json result_to_json(const TrialResult& r) {
   j["outcome"] = to_string(r.outcome);
   j["message"] = text_or_null(r.message);
   j["seed"] = r.seed;
+  j["reason"] = text_or_null(r.reason);
+  j["max_joint_power_w"] = r.max_joint_power_w;
+  j["max_drive_power_w"] = r.max_drive_power_w;
+  j["foot_friction_p95"] = r.foot_friction_p95;
+  j["foot_friction_max"] = r.foot_friction_max;
   j["sim_time_s"] = r.sim_time_s;
   j["wall_time_s"] = r.wall_time_s;
   j["real_time_factor"] = r.real_time_factor;
@@ -146,6 +151,11 @@ TrialResult result_from_json(const json& j) {
   if (!outcome_from_string(j.at("outcome").get<std::string>(), r.outcome))
     throw Error("unknown outcome '" + j.at("outcome").get<std::string>() + "'");
   r.message = text_of(j, "message");
+  r.reason = text_of(j, "reason");
+  r.max_joint_power_w = number_of(j, "max_joint_power_w");
+  r.max_drive_power_w = number_of(j, "max_drive_power_w");
+  r.foot_friction_p95 = number_of(j, "foot_friction_p95");
+  r.foot_friction_max = number_of(j, "foot_friction_max");
   r.seed = j.value("seed", std::uint64_t{0});
   r.sim_time_s = number_of(j, "sim_time_s");
   r.wall_time_s = number_of(j, "wall_time_s");

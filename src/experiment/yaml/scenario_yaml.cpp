@@ -192,13 +192,32 @@ void read_controller(StrictMap m, ControllerConfig& c) {
   m.finish();
 }
 
+void read_servo(StrictMap m, ServoConfig& c) {
+  c.model = m.choice("model", "torque_speed", {"torque_speed", "ideal"}) == "ideal"
+                ? ServoModel::kIdeal
+                : ServoModel::kTorqueSpeed;
+  c.gain = m.positive("gain", c.gain);
+  c.stiffness = m.non_negative("stiffness", c.stiffness);
+  c.holding = m.non_negative("holding", c.holding);
+  m.finish();
+}
+
+void read_sensors(StrictMap m, SensorsConfig& c) {
+  c.noise = m.non_negative("noise", c.noise);
+  c.ir_range_m = m.non_negative("ir_range_m", c.ir_range_m);
+  if (c.ir_range_m > 0.2) m.fail("ir_range_m", "must be at most 0.2 m (0 = the urdf's range)");
+  m.finish();
+}
+
 void read_scale(StrictMap m, ScaleConfig& c) {
   const auto factor = [&m](const char* key, double& value, bool zero_ok) {
     value = zero_ok ? m.non_negative(key, value) : m.positive(key, value);
     if (value > 10) m.fail(key, "must be at most 10");
   };
   factor("mass", c.mass, false);
+  if (c.mass < 0.5 || c.mass > 2) m.fail("mass", "must be 0.5..2");
   factor("effort", c.effort, false);
+  if (c.effort < 0.25 || c.effort > 4) m.fail("effort", "must be 0.25..4");
   factor("foot_friction", c.foot_friction, true);
   factor("step_friction", c.step_friction, true);
   factor("body_friction", c.body_friction, true);
@@ -207,9 +226,11 @@ void read_scale(StrictMap m, ScaleConfig& c) {
   m.finish();
 }
 
-// the scale factors of a scenario's own quantities (model ones apply in the trial)
+// the scale factors, applied where each quantity lives (mass in the world, effort in the servo)
 void apply_scale(Scenario& s) {
   const ScaleConfig& c = s.scale;
+  s.world.mass_scale = c.mass;
+  s.servo.effort_scale = c.effort;
   s.world.contact.friction *= c.foot_friction;
   s.world.contact.body_friction *= c.body_friction;
   s.world.contact.stiffness *= c.contact_stiffness;
@@ -224,6 +245,10 @@ void read_outcome(StrictMap m, OutcomeConfig& o) {
   o.settle_s = m.non_negative("settle_s", o.settle_s);
   o.stuck_window_s = m.positive("stuck_window_s", o.stuck_window_s);
   o.stuck_progress_m = m.non_negative("stuck_progress_m", o.stuck_progress_m);
+  o.foot_height_tolerance_m = m.positive("foot_height_tolerance_m", o.foot_height_tolerance_m);
+  if (o.foot_height_tolerance_m > 0.03) m.fail("foot_height_tolerance_m", "must be at most 0.03 m");
+  o.weight_fraction = m.positive("weight_fraction", o.weight_fraction);
+  if (o.weight_fraction < 0.5 || o.weight_fraction > 1) m.fail("weight_fraction", "must be 0.5..1");
   m.finish();
 }
 
@@ -255,14 +280,8 @@ Scenario parse_scenario_logged(const std::string& text, const std::string& path,
   if (s.duration > 1e5) top.fail("duration", "must be at most 100000 s");
   read_world(top.map("world"), s);
   read_robot(top.map("robot"), s);
-  StrictMap servo = top.map("servo");
-  s.servo.gain = servo.positive("gain", s.servo.gain);
-  s.servo.stiffness = servo.non_negative("stiffness", s.servo.stiffness);
-  s.servo.holding = servo.non_negative("holding", s.servo.holding);
-  servo.finish();
-  StrictMap sensors = top.map("sensors");
-  s.sensors.noise = sensors.non_negative("noise", s.sensors.noise);
-  sensors.finish();
+  read_servo(top.map("servo"), s.servo);
+  read_sensors(top.map("sensors"), s.sensors);
   read_controller(top.map("controller"), s.controller);
   read_outcome(top.map("outcome"), s.outcome);
   read_scale(top.map("scale"), s.scale);
