@@ -10,7 +10,8 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(AMOSCLIMB_WERROR "treat warnings as errors" OFF)
-option(AMOSCLIMB_SANITIZE "build with address and undefined-behaviour sanitizers" OFF)
+set(AMOSCLIMB_SANITIZE "" CACHE STRING
+  "sanitizers to build with, e.g. address,undefined (undefined adds float-cast-overflow)")
 option(AMOSCLIMB_TESTS "build the test suite" ON)
 
 find_package(PkgConfig REQUIRED)
@@ -30,8 +31,13 @@ function(amosclimb_warnings target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(AMOSCLIMB_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer)
-    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    set(sanitizers ${AMOSCLIMB_SANITIZE})
+    if(sanitizers MATCHES "undefined")
+      string(APPEND sanitizers ",float-cast-overflow")
+    endif()
+    target_compile_options(${target} PRIVATE -fsanitize=${sanitizers} -fno-omit-frame-pointer
+                           -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${sanitizers})
   endif()
 endfunction()
 

@@ -1,7 +1,20 @@
 #!/usr/bin/env bash
 # sets up, builds (Release) and runs the whole test suite.
+# usage: scripts/test.sh [--sanitize]
+#   --sanitize: also builds build-sanitize/ with address and undefined-behaviour sanitizers
+#   (float-cast-overflow included) and runs the suite there, less the long physics tests
+#   (Climb13cm.*, Walk.*, the ci sweep and the slurm test), with the leak suppressions of tests/sanitizer/lsan.supp
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --with-slurm
-cd build
-ctest --output-on-failure -j "$(nproc)" --timeout 600
+(cd build && ctest --output-on-failure -j "$(nproc)" --timeout 600)
+if [[ "${1:-}" == "--sanitize" ]]; then
+  cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DAMOSCLIMB_SANITIZE=address,undefined ${AMOSCLIMB_CMAKE_ARGS:-}
+  cmake --build build-sanitize -j "$(nproc)"
+  export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+  export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
+  export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" --timeout 900 \
+    -E "^(Climb13cm|Walk)\.|ci_sweep_regression|slurm_sweep")
+fi
