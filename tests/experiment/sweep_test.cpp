@@ -178,6 +178,49 @@ TEST_F(SweepTest, ResumeAfterSigkillGivesTheUninterruptedSummary) {
   }
 }
 
+// a worker killed from outside leaves no record: the sweep says so, exits 1, and --resume reruns it
+TEST_F(SweepTest, AWorkerKilledFromOutsideFailsTheSweepUntilResumed) {
+  const std::string e = write_experiment(small_experiment(", \"duration=20\""));
+  const std::string out = path("out");
+  const std::string cmd = std::string("sh -c '") + AMOSCLIMB_BINARY + " sweep " + e + " --out " +
+                          out + " --jobs 1 --quiet 2>" + path("err.txt") +
+                          " & p=$!; sleep 0.3; pkill -KILL -P $p; wait $p; echo $? >" +
+                          path("rc.txt") + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(test::read_file(path("rc.txt")), "1\n");
+  const std::string err = test::read_file(path("err.txt"));
+  EXPECT_NE(err.find("sweep: error: 1 trials have no record (their worker was stopped from "
+                     "outside): h0.090_t00"),
+            std::string::npos)
+      << err;
+  EXPECT_NE(err.find("; rerun them with --resume\n"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  EXPECT_EQ(trial_files(out).size(), 3u);
+  const std::string resumed = sweep(e, out, "--resume");
+  EXPECT_EQ(trial_files(out).size(), 4u);
+  EXPECT_EQ(resumed, sweep(e, path("whole"), "--jobs 2"));
+}
+
+// a setup error inside a worker is the outcome 'error', never a physics failure, and is retried
+TEST_F(SweepTest, AnErrorInAWorkerIsItsOwnOutcomeAndRetriedOnResume) {
+  const std::string e = write_experiment(small_experiment());
+  const std::string out = path("out");
+  ASSERT_EQ(test::run_cli("sweep " + e + " --out " + out + " --quiet").exit_code, 0);
+  // a record made unreadable counts as an error and is run again on resume
+  std::string record = test::read_file(out + "/trials/h0.130_t001.json");
+  const auto at = record.find("\"outcome\": \"") + 12;
+  record.replace(at, record.find('"', at) - at, "error");
+  const auto message = record.find("\"message\": ") + 11;
+  record.replace(message, record.find(',', message) - message, "\"disk full\"");
+  test::write_file(out + "/trials/h0.130_t001.json", record);
+  const std::string before = test::read_file(out + "/trials/h0.130_t001.json");
+  ASSERT_NE(before.find("\"outcome\": \"error\""), std::string::npos);
+  const auto r = test::run_cli("sweep " + e + " --out " + out + " --quiet --resume");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("ran 1 trials"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_file(out + "/trials/h0.130_t001.json").find("disk full"), std::string::npos);
+}
+
 // --- replay -----------------------------------------------------------------------------------
 
 TEST_F(SweepTest, ReplayOfARecordedTrialReproducesItsFinalPose) {
