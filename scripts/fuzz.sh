@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# runs one libfuzzer target for a while on a corpus seeded from the repository's own files.
+# usage: scripts/fuzz.sh TARGET SECONDS   (TARGET: urdf scenario set experiment record baseline)
+# crashes land in out/fuzz/TARGET/crashes/; commit each as a regression test input.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+target=${1:?usage: scripts/fuzz.sh TARGET SECONDS}
+seconds=${2:?usage: scripts/fuzz.sh TARGET SECONDS}
+repo=$PWD
+scripts/setup.sh --with-fuzz --no-build
+cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DAMOSCLIMB_FUZZ=ON >/dev/null
+cmake --build build-fuzz -j "$(nproc)" --target "fuzz_$target"
+
+corpus=out/fuzz/$target/corpus
+mkdir -p "$corpus" "out/fuzz/$target/crashes"
+# seeds: the repository's files of that kind (relative paths made absolute, so they resolve)
+case $target in
+  urdf) cp models/amos2/amos2.urdf "$corpus/" ;;
+  scenario) cp scenarios/*.yaml "$corpus/" ;;
+  set) cp tests/fuzz/corpus/set/* "$corpus/" ;;
+  experiment)
+    for f in experiments/*.yaml; do
+      sed -e "s|\.\./scenarios/|$repo/scenarios/|" -e "s|references/|$repo/experiments/references/|" \
+        "$f" >"$corpus/$(basename "$f")"
+    done ;;
+  record) cp tests/fuzz/corpus/record/* "$corpus/" ;;
+  baseline) cp experiments/baselines/*.yaml "$corpus/" ;;
+  *) echo "fuzz.sh: unknown target '$target'" >&2; exit 2 ;;
+esac
+# tests/fuzz/regressions/TARGET/ holds inputs that once crashed: they must pass first
+if [[ -d tests/fuzz/regressions/$target ]]; then
+  "build-fuzz/tests/fuzz/fuzz_$target" tests/fuzz/regressions/"$target"/*
+fi
+export ASAN_OPTIONS=detect_leaks=0
+"build-fuzz/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
+  -timeout=10 -artifact_prefix="out/fuzz/$target/crashes/" -print_final_stats=1
