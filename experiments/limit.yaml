@@ -18,6 +18,7 @@ limit:
   lo_m: 0.09
   hi_m: 0.21
   batch: 10
+  min_trials: 60
   max_trials: 200
   precision_m: 0.005   # stop when h50 is known to +-0.5 cm (95 %)
 reference: references/goldschmidt2012.yaml

@@ -10,10 +10,66 @@ namespace {
 constexpr double kUnit = 0.01;     // the fit's height unit [m]
 constexpr double kPriorB0 = 10.0;  // prior sd of the logit at the centre
 constexpr double kPriorB1 = 5.0;   // prior sd of the slope [1/cm]: keeps separation finite
-constexpr double kZ = 1.959963984540054;
 
 double sigmoid(double x) {
   return 1.0 / (1.0 + std::exp(-x));
+}
+
+// penalised log-likelihood of the curve logit p = b0 + b1 x, x in cm from the centre
+double loglik(const std::vector<HeightCount>& counts, double centre, double b0, double b1) {
+  double l = -0.5 * (b0 * b0 / (kPriorB0 * kPriorB0) + b1 * b1 / (kPriorB1 * kPriorB1));
+  for (const auto& c : counts) {
+    const double eta = b0 + b1 * (c.height_m - centre) / kUnit;
+    // log sigmoid(eta) and log sigmoid(-eta), stable for large |eta|
+    const double log_p = -std::log1p(std::exp(-std::abs(eta))) + std::min(0.0, eta);
+    const double log_q = -std::log1p(std::exp(-std::abs(eta))) + std::min(0.0, -eta);
+    l += c.successes * log_p + (c.trials - c.successes) * log_q;
+  }
+  return l;
+}
+
+// the best log-likelihood among curves through (x, logit): b0 = logit - b1 x, over b1 < 0
+double profile(const std::vector<HeightCount>& counts, double centre, double x, double logit) {
+  // golden-section search on b1 (the penalised log-likelihood is concave in it)
+  double lo = -60.0, hi = -1e-6;
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
+  const auto f = [&](double b1) { return loglik(counts, centre, logit - b1 * x, b1); };
+  double fa = f(a), fb = f(b);
+  for (int i = 0; i < 50; ++i) {
+    if (fa < fb) {
+      lo = a;
+      a = b;
+      fa = fb;
+      b = lo + g * (hi - lo);
+      fb = f(b);
+    } else {
+      hi = b;
+      b = a;
+      fb = fa;
+      a = hi - g * (hi - lo);
+      fa = f(a);
+    }
+  }
+  return std::max(fa, fb);
+}
+
+// where the profile drops by the 95 % threshold, walking from x in steps of dx [cm]
+double interval_end(const LogisticFit& f, double x, double logit, double dx) {
+  constexpr double kDrop = 1.920729410347062;  // chi2(1, 0.95) / 2
+  const auto inside = [&](double at) {
+    return f.loglik - profile(f.counts, f.centre_m, at, logit) <= kDrop;
+  };
+  double in = x, out = x + dx;
+  while (inside(out) && std::abs(out - x) < 50) {  // doubling steps, then bisection
+    in = out;
+    out = x + 2 * (out - x);
+  }
+  for (int i = 0; i < 20; ++i) {
+    const double mid = 0.5 * (in + out);
+    (inside(mid) ? in : out) = mid;
+  }
+  return 0.5 * (in + out);
 }
 
 double snap_mm(double h) {
@@ -35,6 +91,16 @@ void add_outcomes(std::map<long, HeightCount>& by_mm, const std::vector<double>&
     ++c.trials;
     if (ok[i]) ++c.successes;
   }
+}
+
+// the data hold a success and a failure: only then does the curve rest on more than its prior
+bool both_outcomes(const std::vector<HeightCount>& counts) {
+  int successes = 0, failures = 0;
+  for (const auto& c : counts) {
+    successes += c.successes;
+    failures += c.trials - c.successes;
+  }
+  return successes > 0 && failures > 0;
 }
 
 std::vector<HeightCount> as_list(const std::map<long, HeightCount>& by_mm) {
@@ -84,6 +150,8 @@ LogisticFit fit_logistic(const std::vector<HeightCount>& counts) {
   f.cov01 = -h01 / det;
   f.cov11 = h00 / det;
   f.valid = std::isfinite(b0) && std::isfinite(b1) && b1 < 0;
+  f.loglik = loglik(counts, f.centre_m, b0, b1);
+  f.counts = counts;
   return f;
 }
 
@@ -91,14 +159,11 @@ std::optional<HeightEstimate> height_at(const LogisticFit& f, double target) {
   if (!f.valid) return std::nullopt;
   const double logit = std::log(target / (1 - target));
   const double x = (logit - f.b0) / f.b1;
-  // delta method: x = (logit - b0) / b1
-  const double g0 = -1.0 / f.b1, g1 = -(logit - f.b0) / (f.b1 * f.b1);
-  const double var = g0 * g0 * f.cov00 + 2 * g0 * g1 * f.cov01 + g1 * g1 * f.cov11;
-  const double half = kZ * std::sqrt(std::max(0.0, var)) * kUnit;
   HeightEstimate e;
   e.target = target;
   e.height_m = f.centre_m + x * kUnit;
-  e.interval = {e.height_m - half, e.height_m + half};
+  e.interval = {f.centre_m + interval_end(f, x, logit, -0.05) * kUnit,
+                f.centre_m + interval_end(f, x, logit, 0.05) * kUnit};
   return e;
 }
 
@@ -118,7 +183,9 @@ LimitResult search_limit(const LimitConfig& config, const std::vector<double>& t
       if (auto e = height_at(r.fit, t)) r.estimates.push_back(*e);
     }
     const auto h50 = height_at(r.fit, 0.5);
-    if (h50 && (h50->interval.hi - h50->interval.lo) / 2 <= config.precision_m) {
+    if (h50 && r.trials >= config.min_trials && both_outcomes(r.counts) &&
+        h50->height_m >= config.lo_m && h50->height_m <= config.hi_m &&
+        (h50->interval.hi - h50->interval.lo) / 2 <= config.precision_m) {
       r.converged = true;
       r.note = "h50 within +-" + number_text(config.precision_m * 100) + " cm";
       return r;

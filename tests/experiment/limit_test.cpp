@@ -63,6 +63,7 @@ TEST(Limit, RecoversH50WithinItsIntervalNineTimesInTen) {
 
 TEST(Limit, ReportsNoCurveWhenEverythingClimbs) {
   LimitConfig c;
+  c.min_trials = 20;
   c.max_trials = 40;
   const LimitResult r = search_limit(
       c, {0.5}, [](const std::vector<double>& h) { return std::vector<bool>(h.size(), true); });

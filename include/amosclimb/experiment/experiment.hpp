@@ -69,6 +69,7 @@ struct Reference {
 struct LimitConfig {
   double lo_m = 0.09, hi_m = 0.25;  // search range of the step height [m]
   int batch = 10;                   // trials per round
+  int min_trials = 60;              // never stop before (a sharp edge fits tightly on few trials)
   int max_trials = 200;             // budget
   double precision_m = 0.005;       // stop when h50's 95 % half-width is below this [m]
 };

@@ -22,16 +22,19 @@ struct LogisticFit {
   double centre_m = 0.0;
   double b0 = 0.0, b1 = 0.0;                     // logit at the centre; per cm
   double cov00 = 0.0, cov01 = 0.0, cov11 = 0.0;  // of (b0, b1)
+  double loglik = 0.0;                           // penalised, at the maximum
+  std::vector<HeightCount> counts;               // the data it was fitted to
 };
 
 struct HeightEstimate {
   double target = 0.5;  // success rate
   double height_m = 0.0;
-  Interval interval;  // 95 %, delta method [m]
+  Interval interval;  // 95 %, profile likelihood [m]
 };
 
 LogisticFit fit_logistic(const std::vector<HeightCount>& counts);
-// the height where the fitted rate is `target`, with its 95 % interval
+// the height where the fitted rate is `target`, with its 95 % profile-likelihood interval
+// (the heights x whose best curve through (x, target) is within chi2(1, 0.95) / 2 of the best)
 std::optional<HeightEstimate> height_at(const LogisticFit& fit, double target);
 
 struct LimitResult {

@@ -267,7 +267,10 @@ LimitConfig read_limit(StrictMap m) {
   if (l.hi_m > 1.0) m.fail("hi_m", "must be at most 1 m");
   l.batch = m.integer("batch", l.batch);
   if (l.batch < 2 || l.batch > 1000) m.fail("batch", "must be 2..1000");
+  l.min_trials = m.integer("min_trials", l.min_trials);
+  if (l.min_trials < 0) m.fail("min_trials", "must not be negative");
   l.max_trials = m.integer("max_trials", l.max_trials);
+  if (l.max_trials < l.min_trials) m.fail("max_trials", "must be at least min_trials");
   if (l.max_trials < l.batch || l.max_trials > 100000)
     m.fail("max_trials", "must be batch..100000");
   l.precision_m = m.positive("precision_m", l.precision_m);
