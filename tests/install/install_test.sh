@@ -11,8 +11,10 @@ trap 'rm -rf "$work"' EXIT
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
 mv "$work/prefix" "$work/moved"
 bin=$work/moved/bin/amosclimb
+# debug information names the sources by design: look at the stripped program only
 for f in "$bin" "$work/moved/lib/amosclimb/libamosclimb_render.so"; do
-  if grep -a -q -F -e "$build" -e "$src/scripts" "$f"; then
+  strip -o "$work/stripped" "$f"
+  if grep -a -q -F -e "$build" -e "$src/scripts" "$work/stripped"; then
     echo "install_test: $f names a build or source path" >&2
     exit 1
   fi
