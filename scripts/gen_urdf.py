@@ -16,6 +16,12 @@ COXA, FEMUR, TIBIA = 0.035, 0.06, 0.115
 FOOT_R = 0.012
 SEG_MASS = 0.09                           # one servo plus bracket per segment
 SEG_R = 0.010                             # femur and tibia capsule radius
+HOUSING = (0.04, 0.04, 0.02)              # the FTi servo housing atop the tibia: along the tibia,
+                                          # along the FTi shaft (the walking direction), across
+IR_RANGE = 0.006                          # Sharp GP2Y0AH01K0F, Table I: 0.45 - 0.6 cm
+IR_BOX = (0.011, 0.007, 0.008)            # its package on the tibia's front: along the tibia,
+                                          # out of the front face, across
+IR_X = 0.085                              # below FTi: just above the foot, where the leg meets a face
 SHOULDER_Y = 0.08
 LEG_X = {"1": 0.175, "2": 0.025, "3": -0.165}   # front, middle, hind (trunk frame)
 TC_RANGE = {"1": 70, "2": 60, "3": 70}
@@ -57,13 +63,26 @@ def capsule_along_x(length, r):
     return f'<origin xyz="{length / 2} 0 0" rpy="0 1.5707963 0"/>', f'<cylinder radius="{r}" length="{body:.4f}"/>'
 
 
-def link_segment(name, length, r, foot=False):
+def ir_box(name, left):
+    """the infrared sensor's package on the tibia's front face, a collision shape of its own."""
+    bx, by, bz = IR_BOX
+    y = -(SEG_R + by / 2) if left else SEG_R + by / 2
+    return (f'    <collision name="{name}_ir">\n      <origin xyz="{IR_X} {y:.4f} 0" rpy="0 0 0"/>\n'
+            f'      <geometry><box size="{bx} {by} {bz}"/></geometry>\n    </collision>\n')
+
+
+def link_segment(name, length, r, foot=False, housing=False, left=False):
     origin, geom = capsule_along_x(length, r)
     com = length / 2
     m = SEG_MASS
     out = f'  <link name="{name}">\n' + inertial(m, f"{com} 0 0", rod_inertia(m, length, r))
     out += f'    <visual>\n      {origin}\n      <geometry>{geom}</geometry>\n    </visual>\n'
     out += f'    <collision name="{name}_capsule">\n      {origin}\n      <geometry>{geom}</geometry>\n    </collision>\n'
+    if housing:
+        hx, hy, hz = HOUSING
+        out += (f'    <collision name="{name}_housing">\n      <origin xyz="{hx / 2} 0 0" rpy="0 0 0"/>\n'
+                f'      <geometry><box size="{hx} {hy} {hz}"/></geometry>\n    </collision>\n')
+        out += ir_box(name, left)
     if foot:
         out += (f'    <collision name="{name}_foot">\n      <origin xyz="{length} 0 0" rpy="0 0 0"/>\n'
                 f'      <geometry><sphere radius="{FOOT_R}"/></geometry>\n    </collision>\n')
@@ -95,7 +114,7 @@ def leg(side, pos):
     femur_tibia_tip = TIBIA - FOOT_R
     out = link_segment(f"{name}_coxa", COXA, SEG_R)
     out += link_segment(f"{name}_femur", FEMUR, SEG_R)
-    out += link_segment(f"{name}_tibia", femur_tibia_tip, SEG_R, foot=True)
+    out += link_segment(f"{name}_tibia", femur_tibia_tip, SEG_R, foot=True, housing=True, left=left)
     out += joint(f"{name}_TC", parent, f"{name}_coxa", f"{x:.4f} {y} 0", f"0 0 {yaw:.7f}", tc_axis,
                  -rng, rng, SERVO_TORQUE, SERVO_SPEED)
     out += joint(f"{name}_CTr", f"{name}_coxa", f"{name}_femur", f"{COXA} 0 0", "0 0 0", "0 -1 0",
@@ -106,11 +125,11 @@ def leg(side, pos):
     fc = '    <contact collision="%s_tibia_foot" threshold="0.5"/>\n' % name
     out += sensor(f"fc_{name}", "contact", f"{name}_tibia", f"{femur_tibia_tip} 0 0", "0 0 0", fc)
     ir_yaw = -math.pi / 2 if left else math.pi / 2
-    ir_y = -SEG_R if left else SEG_R
+    ir_y = -(SEG_R + IR_BOX[1]) if left else SEG_R + IR_BOX[1]  # the package's front face
     ir = ('    <ray>\n      <scan>\n        <horizontal samples="1" min_angle="0" max_angle="0"/>\n'
           '        <vertical samples="1" min_angle="0" max_angle="0"/>\n      </scan>\n'
-          '      <range min="0.0" max="0.03"/>\n    </ray>\n')
-    out += sensor(f"ir_{name}", "infrared", f"{name}_tibia", f"0.064 {ir_y} 0", f"0 0 {ir_yaw:.7f}", ir)
+          f'      <range min="0.0" max="{IR_RANGE}"/>\n    </ray>\n')
+    out += sensor(f"ir_{name}", "infrared", f"{name}_tibia", f"{IR_X} {ir_y:.4f} 0", f"0 0 {ir_yaw:.7f}", ir)
     return out
 
 

@@ -82,6 +82,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="R1_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="R1_tibia_ir">
+      <origin xyz="0.085 0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="R1_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -115,13 +123,13 @@
   </sensor>
   <sensor name="ir_R1" type="infrared" update_rate="20">
     <parent link="R1_tibia"/>
-    <origin xyz="0.064 0.01 0" rpy="0 0 1.5707963"/>
+    <origin xyz="0.085 0.0170 0" rpy="0 0 1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <link name="R2_coxa">
@@ -168,6 +176,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="R2_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="R2_tibia_ir">
+      <origin xyz="0.085 0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="R2_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -201,13 +217,13 @@
   </sensor>
   <sensor name="ir_R2" type="infrared" update_rate="20">
     <parent link="R2_tibia"/>
-    <origin xyz="0.064 0.01 0" rpy="0 0 1.5707963"/>
+    <origin xyz="0.085 0.0170 0" rpy="0 0 1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <link name="R3_coxa">
@@ -254,6 +270,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="R3_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="R3_tibia_ir">
+      <origin xyz="0.085 0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="R3_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -287,13 +311,13 @@
   </sensor>
   <sensor name="ir_R3" type="infrared" update_rate="20">
     <parent link="R3_tibia"/>
-    <origin xyz="0.064 0.01 0" rpy="0 0 1.5707963"/>
+    <origin xyz="0.085 0.0170 0" rpy="0 0 1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <link name="L1_coxa">
@@ -340,6 +364,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="L1_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="L1_tibia_ir">
+      <origin xyz="0.085 -0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="L1_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -373,13 +405,13 @@
   </sensor>
   <sensor name="ir_L1" type="infrared" update_rate="20">
     <parent link="L1_tibia"/>
-    <origin xyz="0.064 -0.01 0" rpy="0 0 -1.5707963"/>
+    <origin xyz="0.085 -0.0170 0" rpy="0 0 -1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <link name="L2_coxa">
@@ -426,6 +458,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="L2_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="L2_tibia_ir">
+      <origin xyz="0.085 -0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="L2_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -459,13 +499,13 @@
   </sensor>
   <sensor name="ir_L2" type="infrared" update_rate="20">
     <parent link="L2_tibia"/>
-    <origin xyz="0.064 -0.01 0" rpy="0 0 -1.5707963"/>
+    <origin xyz="0.085 -0.0170 0" rpy="0 0 -1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <link name="L3_coxa">
@@ -512,6 +552,14 @@
       <origin xyz="0.051500000000000004 0 0" rpy="0 1.5707963 0"/>
       <geometry><cylinder radius="0.01" length="0.0830"/></geometry>
     </collision>
+    <collision name="L3_tibia_housing">
+      <origin xyz="0.02 0 0" rpy="0 0 0"/>
+      <geometry><box size="0.04 0.04 0.02"/></geometry>
+    </collision>
+    <collision name="L3_tibia_ir">
+      <origin xyz="0.085 -0.0135 0" rpy="0 0 0"/>
+      <geometry><box size="0.011 0.007 0.008"/></geometry>
+    </collision>
     <collision name="L3_tibia_foot">
       <origin xyz="0.10300000000000001 0 0" rpy="0 0 0"/>
       <geometry><sphere radius="0.012"/></geometry>
@@ -545,13 +593,13 @@
   </sensor>
   <sensor name="ir_L3" type="infrared" update_rate="20">
     <parent link="L3_tibia"/>
-    <origin xyz="0.064 -0.01 0" rpy="0 0 -1.5707963"/>
+    <origin xyz="0.085 -0.0170 0" rpy="0 0 -1.5707963"/>
     <ray>
       <scan>
         <horizontal samples="1" min_angle="0" max_angle="0"/>
         <vertical samples="1" min_angle="0" max_angle="0"/>
       </scan>
-      <range min="0.0" max="0.03"/>
+      <range min="0.0" max="0.006"/>
     </ray>
   </sensor>
   <sensor name="us_left" type="ultrasonic" update_rate="20">

@@ -58,12 +58,23 @@ BoxObstacle box_ahead_of(const World& w, const Sensor& s, double gap) {
 TEST(Infrared, ReadsAnObstacleTouchingTheLegAndNothingAt5cm) {
   auto probe = test::standing_world();
   const Sensor& ir = sensor("ir_R1");
+  EXPECT_NEAR(ir.range_max, 0.006, 1e-12);  // table i: 0.45 - 0.6 cm
   auto touching = test::standing_world({box_ahead_of(*probe, ir, 0.0)});
   EXPECT_GT(infrared_reading(*touching, ir), 0.95);
-  auto near = test::standing_world({box_ahead_of(*probe, ir, 0.015)});
+  auto near = test::standing_world({box_ahead_of(*probe, ir, 0.5 * ir.range_max)});
   EXPECT_NEAR(infrared_reading(*near, ir), 0.5, 0.05);
   auto far = test::standing_world({box_ahead_of(*probe, ir, 0.05)});
   EXPECT_EQ(infrared_reading(*far, ir), 0.0);
+}
+
+// sensors.ir_range_m replaces the urdf's range on every leg
+TEST(Infrared, ScenarioRangeOverridesTheUrdfs) {
+  auto probe = test::standing_world();
+  auto w = test::standing_world({box_ahead_of(*probe, sensor("ir_R1"), 0.015)});
+  SensorsConfig urdf_range, long_range;
+  long_range.ir_range_m = 0.03;
+  EXPECT_EQ(SensorSuite(test::amos2(), urdf_range, 1).read(*w).ir[0], 0.0);
+  EXPECT_NEAR(SensorSuite(test::amos2(), long_range, 1).read(*w).ir[0], 0.5, 0.05);
 }
 
 TEST(Infrared, NeverSeesTheRobotsOwnBody) {

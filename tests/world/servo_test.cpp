@@ -43,6 +43,7 @@ TEST(ServoInWorld, StepReachesNinetyPercentAtTheVelocityLimit) {
     if (w.joint_angle(j) - start >= 0.9 * step) t90 = w.time();
   }
   const double ideal = 0.9 * step / m.joints[j].velocity;  // 0.077 s at 6.16 rad/s
+  RecordProperty("t90_s", std::to_string(t90));
   EXPECT_GE(t90, ideal - 0.005);
   EXPECT_LE(t90, ideal + 0.03);
 }
