@@ -28,6 +28,10 @@ vary:
     - {name: ir_6mm, set: [sensors.ir_range_m=0.006]}
     - {name: ir_13mm, set: [sensors.ir_range_m=0.013]}
     - {name: ir_30mm, set: [sensors.ir_range_m=0.03]}
+    # the worst corner of the target region at once
+    - name: mu0.8_shell0.2_mass1.15_stall2.4
+      set: [world.contact.friction=0.8, world.step_obstacle.friction=0.8,
+            world.contact.body_friction=0.2, scale.mass=1.15, scale.effort=0.827586]
 trials: 20
 seed: 2012
 randomize:
