@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=build/bin/amosclimb
 results=experiments/results
-mkdir -p "$results"
+mkdir -p "$results" out
 studies=("$@")
 ((${#studies[@]})) || studies=(paper ablation limit randomised robustness)
 
