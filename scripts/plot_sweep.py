@@ -5,6 +5,7 @@ the other varied keys, and the reference's points where it measured.
 usage: plot_sweep.py SWEEP_DIR [OUT.png]   (reads SWEEP_DIR/summary.json)
 """
 import json
+import os
 import sys
 
 import matplotlib
@@ -45,7 +46,23 @@ def bar_plot(summary, ax):
     ax.set_ylabel("climbed [%]")
 
 
-def height_plot(summary, ax):
+def fit_plot(limit, ax):
+    """the logistic curve `amosclimb limit` fitted, with its h50 and h95"""
+    import math
+    fit = limit["fit"]
+    if not fit["valid"]:
+        return
+    xs = [9 + 0.05 * i for i in range(241)]
+    ys = [100 / (1 + math.exp(-(fit["b0"] + fit["b1_per_cm"] * (x - 100 * fit["centre_m"]))))
+          for x in xs]
+    ax.plot(xs, ys, "-", color="gray", lw=1, label="logistic fit")
+    for e in limit["estimates"]:
+        lo, hi = (100 * v for v in e["ci95_m"])
+        ax.errorbar([100 * e["height_m"]], [100 * e["target"]], xerr=[[100 * e["height_m"] - lo],
+                    [hi - 100 * e["height_m"]]], fmt="D", color="black", capsize=3, ms=4)
+
+
+def height_plot(summary, ax, limit=None):
     for i, (rest, cells) in enumerate(curves(summary).items()):
         cells = sorted(cells, key=lambda c: c["values"][HEIGHT])
         h = [100 * c["values"][HEIGHT] for c in cells]
@@ -61,10 +78,12 @@ def height_plot(summary, ax):
                 "s", color="tab:red", mfc="none", ms=9, label=summary.get("reference") or "paper")
     ax.set_xlabel("step height [cm]")
     ax.set_ylabel("climbed [%]")
+    if limit:
+        fit_plot(limit, ax)
     top = ax.secondary_xaxis("top", functions=(lambda x: 100 * x / LEG_LENGTH_CM,
                                                  lambda p: p * LEG_LENGTH_CM / 100))
     top.set_xlabel("% of leg length")
-    ax.legend(loc="lower left", fontsize=7)
+    ax.legend(loc="best", fontsize=7, framealpha=0.85)
 
 
 def main():
@@ -75,8 +94,12 @@ def main():
     with open(sweep + "/summary.json") as f:
         summary = json.load(f)
     fig, ax = plt.subplots(figsize=(6, 3.8), dpi=100)
+    limit = None
+    if os.path.exists(sweep + "/limit.json"):
+        with open(sweep + "/limit.json") as f:
+            limit = json.load(f)
     if HEIGHT in summary.get("keys", []):
-        height_plot(summary, ax)
+        height_plot(summary, ax, limit)
     else:
         bar_plot(summary, ax)
     ax.set_ylim(-5, 108)

@@ -52,7 +52,7 @@ for study in "${studies[@]}"; do
     robustness)
       sweep robustness
       keep robustness out/robustness
-      python3 build/share/amosclimb/scripts/plot_cells.py out/robustness "$results/robustness.png"
+      /usr/bin/python3 build/share/amosclimb/scripts/plot_cells.py out/robustness "$results/robustness.png"
       cp out/robustness.txt "$results/robustness_table.txt" ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac
