@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -270,24 +271,35 @@ std::string mark_text(const std::string& path, const YAML::Mark& m) {
   return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
 }
 
-// flow brackets nest without indentation: bound them before the recursive parser sees them
+// flow brackets nest without indentation: bound them before the recursive parser sees them;
+// and a quoted scalar left open to the end of the file (yaml-cpp accepts it) is an error
 void check_nesting(const std::string& text, const std::string& path) {
-  int depth = 0, line = 1;
-  char quote = 0;
+  int depth = 0, line = 1, quote_line = 0;
+  char quote = 0, prev = '\n';  // prev: the last character that is not a blank
   for (char c : text) {
-    if (c == '\n') ++line;
-    if (quote) {
+    if (quote == '#') {  // a comment runs to the end of its line
+      if (c == '\n') quote = 0;
+    } else if (quote) {
       if (c == quote) quote = 0;
-      continue;
+    } else if (c == '#' && (prev == '\n' || prev == ' ')) {
+      quote = '#';
+    } else if ((c == '"' || c == '\'') && std::strchr("\n:-[{,?", prev)) {
+      quote = c;  // a quote opens only where a scalar starts
+      quote_line = line;
+    } else if (c == '[' || c == '{') {
+      ++depth;
+    } else if (c == ']' || c == '}') {
+      --depth;
     }
-    if (c == '#') quote = '\n';  // a comment runs to the end of its line
-    if (c == '"' || c == '\'') quote = c;
-    if (c == '[' || c == '{') ++depth;
-    if (c == ']' || c == '}') --depth;
+    if (c == '\n') ++line;
+    if (c != ' ' && c != '\t') prev = c;
     if (depth > kMaxYamlDepth)
       throw Error(path + ":" + std::to_string(line) + ": error: nested deeper than " +
                   std::to_string(kMaxYamlDepth) + " levels");
   }
+  if (quote == '"' || quote == '\'')
+    throw Error(path + ":" + std::to_string(quote_line) + ": error: a quoted string opened here " +
+                "is never closed");
 }
 
 // yaml-cpp keeps the first of two equal keys silently: refuse them, and anything too deep
