@@ -84,20 +84,6 @@ int sweep(const SweepArgs& a) {
   return 0;
 }
 
-const CellSummary* find_cell(const SweepSummary& s, const Values& values) {
-  for (const auto& c : s.cells) {
-    if (same_values(c.values, values)) return &c;
-  }
-  return nullptr;
-}
-
-std::string cell_text(const Values& values) {
-  std::string t;
-  for (const auto& [k, v] : values)
-    t += (t.empty() ? "" : ", ") + short_key(k) + " " + display_value(k, v);
-  return t.empty() ? "(the one cell)" : t;
-}
-
 // a summary whose counts contradict themselves is not checked
 void check_consistent(const SweepSummary& s, const std::string& path) {
   if (s.cells.empty()) throw Error(located(path, 0, "holds no cells"));

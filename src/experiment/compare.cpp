@@ -7,23 +7,6 @@
 #include "amosclimb/experiment/stats.hpp"
 
 namespace amosclimb {
-namespace {
-
-const CellSummary* find_cell(const SweepSummary& s, const Values& values) {
-  for (const auto& c : s.cells) {
-    if (same_values(c.values, values)) return &c;
-  }
-  return nullptr;
-}
-
-std::string cell_text(const Values& values) {
-  std::string t;
-  for (const auto& [k, v] : values)
-    t += (t.empty() ? "" : ", ") + short_key(k) + " " + display_value(k, v);
-  return t.empty() ? "(the one cell)" : t;
-}
-
-}  // namespace
 
 Comparison compare_summaries(const SweepSummary& a, const SweepSummary& b) {
   Comparison c;

@@ -103,6 +103,20 @@ bool same_values(const Values& a, const Values& b) {
   return true;
 }
 
+const CellSummary* find_cell(const SweepSummary& s, const Values& values) {
+  for (const auto& c : s.cells) {
+    if (same_values(c.values, values)) return &c;
+  }
+  return nullptr;
+}
+
+std::string cell_text(const Values& values) {
+  std::string t;
+  for (const auto& [k, v] : values)
+    t += (t.empty() ? "" : ", ") + short_key(k) + " " + display_value(k, v);
+  return t.empty() ? "(the one cell)" : t;
+}
+
 std::string short_key(const std::string& key) {
   if (key == kHeightKey) return "height";
   const auto dot = key.rfind('.');

@@ -71,6 +71,10 @@ bool same_values(const Values& a, const Values& b);
 std::string short_key(const std::string& key);
 // a value for a table: heights in cm with the digits needed, anything else as it is
 std::string display_value(const std::string& key, const std::string& value);
+// the summary's cell with these values, or null
+const CellSummary* find_cell(const SweepSummary& s, const Values& values);
+// "height 13 cm, friction 0.8"
+std::string cell_text(const Values& values);
 
 // json (json/records.cpp)
 std::string record_to_json(const TrialRecord& r);
