@@ -40,8 +40,10 @@ function(amosclimb_warnings target)
     if(sanitizers MATCHES "undefined")
       string(APPEND sanitizers ",float-cast-overflow")
     endif()
+    # the instrumentation makes gcc 12 see libstdc++'s std::function in <regex> as maybe
+    # uninitialized: a known false positive of sanitizer builds, silenced there only
     target_compile_options(${target} PRIVATE -fsanitize=${sanitizers} -fno-omit-frame-pointer
-                           -fno-sanitize-recover=all)
+                           -fno-sanitize-recover=all -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=${sanitizers})
   endif()
 endfunction()
