@@ -16,13 +16,6 @@ namespace {
 
 constexpr int kMaxValues = 10000;  // values of one factor, cells of an experiment
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // the scenario must accept these overrides; an error is reported at `node` in the experiment
 struct ScenarioProbe {
   const Experiment& e;
@@ -324,7 +317,7 @@ Experiment load_experiment(const std::string& path) {
     if (!n.IsScalar()) top.fail("set", "must be a list of 'dotted.key=value' strings");
     e.overrides.push_back(n.Scalar());
   }
-  ScenarioProbe probe{e, read_text(e.scenario)};
+  ScenarioProbe probe{e, read_text_file(e.scenario, "scenario")};
   probe.check({}, top, top.has("set") ? top.raw("set") : root, "'set'");
   if (top.has("heights")) e.factors.push_back(read_heights(top));
   for (auto& f : read_vary(top, probe)) {

@@ -255,11 +255,7 @@ void read_outcome(StrictMap m, OutcomeConfig& o) {
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the scenario file"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), path, overrides);
+  return parse_scenario(read_text_file(path, "scenario"), path, overrides);
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& path,
@@ -319,14 +315,6 @@ std::vector<BoxObstacle> scenario_boxes(const Scenario& s) {
 namespace amosclimb {
 namespace {
 
-std::string read_file_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the scenario file"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // the smallest scenario: the built-in defaults around a robot
 const char* kMinimalScenario =
     "robot: {urdf: ../models/amos2/amos2.urdf}\nworld: {step_obstacle: {}}\n";
@@ -337,7 +325,7 @@ std::string effective_scenario_yaml(const std::string& path,
                                     const std::vector<std::string>& overrides) {
   KeyLog log;
   YAML::Node root;
-  parse_scenario_logged(read_file_text(path), path, overrides, &log, &root);
+  parse_scenario_logged(read_text_file(path, "scenario"), path, overrides, &log, &root);
   fill_defaults(root, log);
   YAML::Emitter out;
   out << root;
@@ -347,7 +335,8 @@ std::string effective_scenario_yaml(const std::string& path,
 std::string scenario_reference_markdown(const std::string& path) {
   KeyLog log;
   const std::string source = path.empty() ? "scenarios/reference.yaml" : path;
-  parse_scenario_logged(path.empty() ? kMinimalScenario : read_file_text(path), source, {}, &log);
+  parse_scenario_logged(path.empty() ? kMinimalScenario : read_text_file(path, "scenario"), source,
+                        {}, &log);
   std::ostringstream o;
   o << "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
   for (const auto& e : log) {

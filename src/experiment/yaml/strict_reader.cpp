@@ -341,6 +341,14 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   return root;
 }
 
+std::string read_text_file(const std::string& path, const std::string& what) {
+  std::ifstream in(path);
+  if (!in) throw Error(located(path, 0, "cannot open the " + what + " file"));
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 YAML::Node load_yaml_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(located(path, 0, "cannot open the file"));

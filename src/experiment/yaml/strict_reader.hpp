@@ -80,6 +80,8 @@ class StrictMap {
 // shortest round-trip text of a number
 std::string yaml_number(double v);
 
+// a whole text file; a file that cannot be read is "PATH: error: cannot open the WHAT file"
+std::string read_text_file(const std::string& path, const std::string& what);
 // parses a file, turning yaml-cpp's errors into amosclimb::Error with file:line
 YAML::Node load_yaml_file(const std::string& path);
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path);
