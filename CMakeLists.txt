@@ -15,8 +15,9 @@ set(AMOSCLIMB_SANITIZE "" CACHE STRING
 option(AMOSCLIMB_TESTS "build the test suite" ON)
 option(AMOSCLIMB_FUZZ "build the libfuzzer targets (clang; instruments everything)" OFF)
 if(AMOSCLIMB_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined,float-cast-overflow
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 find_package(PkgConfig REQUIRED)

@@ -30,8 +30,8 @@ case $target in
 esac
 # tests/fuzz/regressions/TARGET/ holds inputs that once crashed: they must pass first
 if [[ -d tests/fuzz/regressions/$target ]]; then
-  "build-fuzz/tests/fuzz/fuzz_$target" tests/fuzz/regressions/"$target"/*
+  "build-fuzz/bin/fuzz_$target" tests/fuzz/regressions/"$target"/*
 fi
 export ASAN_OPTIONS=detect_leaks=0
-"build-fuzz/tests/fuzz/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
+"build-fuzz/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
   -timeout=10 -artifact_prefix="out/fuzz/$target/crashes/" -print_final_stats=1

@@ -81,6 +81,12 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
     throw Error(
         located(model.source, 0, "the model needs links trunk_rear, trunk_front and joint BJ"));
   }
+  for (int trunk : {rear_, front_}) {
+    const auto& shapes = model.links[trunk].shapes;
+    if (shapes.empty() || shapes.front().type != ShapeType::kBox)
+      throw Error(located(model.source, 0, "link '" + model.links[trunk].name +
+                                               "' needs a box collision shape (its first)"));
+  }
   for (int leg = 0; leg < kLegs; ++leg) {
     const int tib = model.link_index(std::string(leg_name(leg)) + "_tibia");
     if (tib < 0) throw Error(located(model.source, 0, "the model needs the tibia links"));
@@ -92,6 +98,9 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
       foot_shapes_.back() = s.name;
       foot_radius_.back() = s.radius;
     }
+    if (foot_shapes_.back().empty())
+      throw Error(located(model.source, 0, "link '" + model.links[tib].name +
+                                               "' needs a sphere collision shape (the foot)"));
   }
   weight_n_ = model.total_mass() * scenario.world.mass_scale * scenario.world.gravity.norm();
   const long hold_steps = std::max(1L, std::lround(scenario.outcome.settle_s / scenario.world.dt));

@@ -1,4 +1,5 @@
-// the only urdfdom user: reads a urdf, checks it with line numbers, builds a RobotModel.
+// the only urdf reader: tinyxml parses the text, every number and element is read here once,
+// with its line, and urdfdom validates the same text as a second opinion on its structure.
 #include "amosclimb/model/urdf_loader.hpp"
 
 #include <console_bridge/console.h>
@@ -7,14 +8,21 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
 
 namespace amosclimb {
 namespace {
+
+constexpr size_t kMaxUrdfBytes = 4u << 20;  // a robot description, not a data file
+constexpr int kMaxXmlDepth = 32;            // element nesting; tinyxml recurses per level
+constexpr size_t kMaxLinks = 512;           // amos ii has 20
+constexpr int kMaxRaySamples = 10000;       // rays per sensor scan
 
 struct Source {
   std::string file;
@@ -23,240 +31,346 @@ struct Source {
   }
 };
 
-double attr_double(const Source& src, const TiXmlElement* e, const char* name) {
-  const char* text = e->Attribute(name);
-  if (!text) src.fail(e, std::string("<") + e->Value() + "> has no attribute '" + name + "'");
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v)) {
-    src.fail(e, std::string("<") + e->Value() + "> attribute '" + name +
-                    "' is not a finite number: '" + text + "'");
-  }
-  return v;
-}
-
 std::string element_name(const TiXmlElement* e) {
   const char* n = e->Attribute("name");
   return n ? n : "?";
 }
 
-// inertia checks urdfdom does not make: positive mass, positive definite, triangle inequality
-void check_inertial(const Source& src, const TiXmlElement* link) {
-  const TiXmlElement* inertial = link->FirstChildElement("inertial");
-  if (!inertial) src.fail(link, "link '" + element_name(link) + "' has no <inertial>");
-  const TiXmlElement* mass = inertial->FirstChildElement("mass");
-  if (!mass) src.fail(inertial, "link '" + element_name(link) + "' has no <mass>");
-  if (attr_double(src, mass, "value") <= 0.0) {
-    src.fail(mass, "link '" + element_name(link) + "' has a non-positive mass");
+// a plain decimal number: sign, digits, point, exponent; no hex, inf or nan
+bool is_decimal(const std::string& t) {
+  size_t i = (t.size() > 0 && (t[0] == '+' || t[0] == '-')) ? 1 : 0;
+  bool digits = false;
+  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) digits = true, ++i;
+  if (i < t.size() && t[i] == '.') ++i;
+  while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) digits = true, ++i;
+  if (!digits) return false;
+  if (i < t.size() && (t[i] == 'e' || t[i] == 'E')) {
+    ++i;
+    if (i < t.size() && (t[i] == '+' || t[i] == '-')) ++i;
+    if (i >= t.size() || !std::isdigit(static_cast<unsigned char>(t[i]))) return false;
+    while (i < t.size() && std::isdigit(static_cast<unsigned char>(t[i]))) ++i;
   }
-  const TiXmlElement* in = inertial->FirstChildElement("inertia");
-  if (!in) src.fail(inertial, "link '" + element_name(link) + "' has no <inertia>");
-  Mat3 m;
-  m << attr_double(src, in, "ixx"), attr_double(src, in, "ixy"), attr_double(src, in, "ixz"),
-      attr_double(src, in, "ixy"), attr_double(src, in, "iyy"), attr_double(src, in, "iyz"),
-      attr_double(src, in, "ixz"), attr_double(src, in, "iyz"), attr_double(src, in, "izz");
-  const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(m).eigenvalues();
-  const bool triangle = ev(0) + ev(1) >= ev(2) * (1 - 1e-9);
-  if (ev.minCoeff() <= 0.0 || !triangle) {
-    src.fail(in, "link '" + element_name(link) + "' has an inertia that is not positive definite");
-  }
+  return i == t.size();
 }
 
-void check_joint(const Source& src, const TiXmlElement* joint) {
-  const char* type = joint->Attribute("type");
-  const std::string t = type ? type : "";
-  if (t != "revolute" && t != "fixed") {
-    src.fail(joint, "joint '" + element_name(joint) + "' has unsupported type '" + t +
-                        "' (revolute or fixed)");
+double number(const Source& src, const TiXmlElement* e, const char* key, const std::string& t) {
+  const double v = is_decimal(t) ? std::strtod(t.c_str(), nullptr) : NAN;
+  if (!std::isfinite(v)) {
+    src.fail(e, std::string("<") + e->Value() + "> attribute '" + key +
+                    "' is not a finite decimal number: '" + t + "'");
   }
-  if (t != "revolute") return;
-  const TiXmlElement* limit = joint->FirstChildElement("limit");
-  if (!limit) src.fail(joint, "joint '" + element_name(joint) + "' has no <limit>");
-  for (const char* key : {"effort", "velocity", "lower", "upper"}) {
-    if (!limit->Attribute(key)) {
-      src.fail(limit, "joint '" + element_name(joint) + "' has no " + key + " limit");
-    }
-  }
-  // the servo's stall torque and no-load speed: its torque-speed line needs both positive
-  if (attr_double(src, limit, "effort") <= 0) {
-    src.fail(limit, "joint '" + element_name(joint) +
-                        "' needs a positive effort (stall torque), got " +
-                        limit->Attribute("effort"));
-  }
-  if (attr_double(src, limit, "velocity") <= 0) {
-    src.fail(limit, "joint '" + element_name(joint) +
-                        "' needs a positive velocity (no-load speed), got " +
-                        limit->Attribute("velocity"));
-  }
-  if (attr_double(src, limit, "lower") >= attr_double(src, limit, "upper")) {
-    src.fail(limit, "joint '" + element_name(joint) + "' has lower >= upper");
-  }
+  return v;
 }
 
-Pose parse_origin(const Source& src, const TiXmlElement* parent) {
-  Pose pose;
+double attr_double(const Source& src, const TiXmlElement* e, const char* key) {
+  const char* text = e->Attribute(key);
+  if (!text) src.fail(e, std::string("<") + e->Value() + "> has no attribute '" + key + "'");
+  return number(src, e, key, text);
+}
+
+double positive(const Source& src, const TiXmlElement* e, const char* key) {
+  const double v = attr_double(src, e, key);
+  if (v <= 0) src.fail(e, std::string("<") + e->Value() + "> attribute '" + key + "' must be > 0");
+  return v;
+}
+
+int attr_int(const Source& src, const TiXmlElement* e, const char* key, int lo, int hi) {
+  const double v = attr_double(src, e, key);
+  if (v != std::floor(v) || v < lo || v > hi) {
+    src.fail(e, std::string("<") + e->Value() + "> attribute '" + key + "' must be a whole " +
+                    "number " + std::to_string(lo) + ".." + std::to_string(hi));
+  }
+  return static_cast<int>(v);
+}
+
+Vec3 attr_vec3(const Source& src, const TiXmlElement* e, const char* key, const Vec3& fallback) {
+  const char* text = e->Attribute(key);
+  if (!text) return fallback;
+  std::istringstream in(text);
+  std::vector<std::string> parts;
+  for (std::string p; in >> p;) parts.push_back(p);
+  if (parts.size() != 3) {
+    src.fail(e, std::string("<") + e->Value() + "> attribute '" + key + "' needs 3 numbers: '" +
+                    text + "'");
+  }
+  return Vec3(number(src, e, key, parts[0]), number(src, e, key, parts[1]),
+              number(src, e, key, parts[2]));
+}
+
+// urdfdom's own roll-pitch-yaw quaternion, so link frames match the urdf convention exactly
+Quat urdf_rotation(const Vec3& rpy) {
+  urdf::Rotation r;
+  r.setFromRPY(rpy.x(), rpy.y(), rpy.z());
+  return Quat(r.w, r.x, r.y, r.z);
+}
+
+Pose origin_of(const Source& src, const TiXmlElement* parent) {
   const TiXmlElement* o = parent ? parent->FirstChildElement("origin") : nullptr;
-  if (!o) return pose;
-  auto triple = [&](const char* key) {
-    Vec3 v = Vec3::Zero();
-    if (const char* t = o->Attribute(key)) {
-      std::istringstream in(t);
-      if (!(in >> v.x() >> v.y() >> v.z())) src.fail(o, std::string("bad origin ") + key);
-    }
-    return v;
-  };
-  const Vec3 rpy = triple("rpy");
-  pose.position = triple("xyz");
-  pose.rotation = quat_from_rpy(rpy.x(), rpy.y(), rpy.z());
-  return pose;
+  if (!o) return Pose{};
+  return Pose{attr_vec3(src, o, "xyz", Vec3::Zero()),
+              urdf_rotation(attr_vec3(src, o, "rpy", Vec3::Zero()))};
 }
 
-void parse_ray(const Source& src, const TiXmlElement* e, Sensor& s) {
-  const TiXmlElement* ray = e->FirstChildElement("ray");
-  if (!ray) src.fail(e, "sensor '" + s.name + "' needs a <ray>");
-  const TiXmlElement* scan = ray->FirstChildElement("scan");
-  const TiXmlElement* range = ray->FirstChildElement("range");
-  if (!scan || !range) src.fail(ray, "sensor '" + s.name + "' <ray> needs <scan> and <range>");
-  const TiXmlElement* h = scan->FirstChildElement("horizontal");
-  const TiXmlElement* v = scan->FirstChildElement("vertical");
-  if (!h || !v) src.fail(scan, "sensor '" + s.name + "' <scan> needs <horizontal> and <vertical>");
-  s.horizontal_samples = static_cast<int>(attr_double(src, h, "samples"));
-  s.horizontal_min = attr_double(src, h, "min_angle");
-  s.horizontal_max = attr_double(src, h, "max_angle");
-  s.vertical_samples = static_cast<int>(attr_double(src, v, "samples"));
-  s.vertical_min = attr_double(src, v, "min_angle");
-  s.vertical_max = attr_double(src, v, "max_angle");
-  s.range_min = attr_double(src, range, "min");
-  s.range_max = attr_double(src, range, "max");
-  if (s.horizontal_samples < 1 || s.vertical_samples < 1 || s.range_max <= s.range_min) {
-    src.fail(ray, "sensor '" + s.name + "' has an empty scan or range");
-  }
+const TiXmlElement* child(const Source& src, const TiXmlElement* e, const char* tag,
+                          const std::string& owner) {
+  const TiXmlElement* c = e->FirstChildElement(tag);
+  if (!c) src.fail(e, owner + " has no <" + tag + ">");
+  return c;
 }
 
-Sensor parse_sensor(const Source& src, const TiXmlElement* e, const RobotModel& model) {
-  Sensor s;
-  s.name = element_name(e);
-  const TiXmlElement* parent = e->FirstChildElement("parent");
-  const char* link = parent ? parent->Attribute("link") : nullptr;
-  if (!link) src.fail(e, "sensor '" + s.name + "' needs <parent link=...>");
-  s.link = model.link_index(link);
-  if (s.link < 0) src.fail(parent, "sensor '" + s.name + "' names unknown link '" + link + "'");
-  s.origin = parse_origin(src, e);
-  const char* type = e->Attribute("type");
-  const std::string t = type ? type : "";
-  if (t == "contact") {
-    s.type = SensorType::kContact;
-    const TiXmlElement* c = e->FirstChildElement("contact");
-    if (!c || !c->Attribute("collision"))
-      src.fail(e, "sensor '" + s.name + "' needs <contact collision=...>");
-    s.collision = c->Attribute("collision");
-    s.threshold_n = attr_double(src, c, "threshold");
-  } else if (t == "infrared" || t == "ultrasonic") {
-    s.type = t == "infrared" ? SensorType::kInfrared : SensorType::kUltrasonic;
-    parse_ray(src, e, s);
-  } else {
-    src.fail(
-        e, "sensor '" + s.name + "' has unknown type '" + t + "' (contact, infrared, ultrasonic)");
-  }
-  return s;
-}
-
-Shape to_shape(const urdf::Collision& c, const std::string& link_name) {
-  Shape s;
-  s.name = c.name.empty() ? link_name + "_collision" : c.name;
-  const auto& p = c.origin.position;
-  const auto& r = c.origin.rotation;
-  s.origin.position = Vec3(p.x, p.y, p.z);
-  s.origin.rotation = Quat(r.w, r.x, r.y, r.z);
-  switch (c.geometry->type) {
-    case urdf::Geometry::BOX: {
-      const auto& d = static_cast<const urdf::Box&>(*c.geometry).dim;
-      s.type = ShapeType::kBox;
-      s.size = Vec3(d.x, d.y, d.z);
-      break;
-    }
-    case urdf::Geometry::CYLINDER: {
-      // cylinders are simulated as capsules of the same radius and straight length
-      const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
-      s.type = ShapeType::kCapsule;
-      s.radius = cy.radius;
-      s.length = cy.length;
-      break;
-    }
-    case urdf::Geometry::SPHERE:
-      s.type = ShapeType::kSphere;
-      s.radius = static_cast<const urdf::Sphere&>(*c.geometry).radius;
-      break;
-    default:
-      throw Error("link '" + link_name + "': mesh collisions are not supported");
-  }
-  return s;
-}
-
-Link to_link(const urdf::Link& l, const std::string& file) {
-  Link link;
-  link.name = l.name;
-  const auto& in = *l.inertial;
-  link.mass = in.mass;
-  const auto& p = in.origin.position;
-  link.com = Vec3(p.x, p.y, p.z);
+// mass and inertia, with the checks urdfdom does not make: positive, definite, triangle
+void read_inertial(const Source& src, const TiXmlElement* e, Link& link) {
+  const std::string owner = "link '" + link.name + "'";
+  const TiXmlElement* inertial = child(src, e, "inertial", owner);
+  const TiXmlElement* mass = child(src, inertial, "mass", owner);
+  link.mass = attr_double(src, mass, "value");
+  if (link.mass <= 0.0) src.fail(mass, owner + " has a non-positive mass");
+  const TiXmlElement* in = child(src, inertial, "inertia", owner);
+  const double ixx = attr_double(src, in, "ixx"), ixy = attr_double(src, in, "ixy");
+  const double ixz = attr_double(src, in, "ixz"), iyy = attr_double(src, in, "iyy");
+  const double iyz = attr_double(src, in, "iyz"), izz = attr_double(src, in, "izz");
   Mat3 i;
-  i << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  const auto& r = in.origin.rotation;
-  const Mat3 rot = Quat(r.w, r.x, r.y, r.z).toRotationMatrix();
+  i << ixx, ixy, ixz, ixy, iyy, iyz, ixz, iyz, izz;
+  const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(i).eigenvalues();
+  if (ev.minCoeff() <= 0.0 || ev(0) + ev(1) < ev(2) * (1 - 1e-9))
+    src.fail(in, owner + " has an inertia that is not positive definite");
+  const Pose frame = origin_of(src, inertial);
+  link.com = frame.position;
+  const Mat3 rot = frame.rotation.toRotationMatrix();
   link.inertia = rot * i * rot.transpose();
-  for (const auto& c : l.collision_array) {
-    try {
-      link.shapes.push_back(to_shape(*c, l.name));
-    } catch (const Error& e) {
-      throw Error(located(file, 0, e.what()));
-    }
+}
+
+Shape read_collision(const Source& src, const TiXmlElement* c, const std::string& link) {
+  Shape s;
+  s.name = c->Attribute("name") ? c->Attribute("name") : link + "_collision";
+  s.origin = origin_of(src, c);
+  const TiXmlElement* g = child(src, c, "geometry", "collision '" + s.name + "'");
+  if (const TiXmlElement* b = g->FirstChildElement("box")) {
+    s.type = ShapeType::kBox;
+    s.size = attr_vec3(src, b, "size", Vec3(NAN, NAN, NAN));
+    if (!(s.size.minCoeff() > 0)) src.fail(b, "collision '" + s.name + "' needs a positive size");
+  } else if (const TiXmlElement* cy = g->FirstChildElement("cylinder")) {
+    // cylinders are simulated as capsules of the same radius and straight length
+    s.type = ShapeType::kCapsule;
+    s.radius = positive(src, cy, "radius");
+    s.length = positive(src, cy, "length");
+  } else if (const TiXmlElement* sp = g->FirstChildElement("sphere")) {
+    s.type = ShapeType::kSphere;
+    s.radius = positive(src, sp, "radius");
+  } else {
+    src.fail(g, "collision '" + s.name + "' needs a box, cylinder or sphere (meshes unsupported)");
+  }
+  return s;
+}
+
+Link read_link(const Source& src, const TiXmlElement* e) {
+  Link link;
+  link.name = element_name(e);
+  read_inertial(src, e, link);
+  std::set<std::string> names;
+  for (auto* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+    link.shapes.push_back(read_collision(src, c, link.name));
+    if (!names.insert(link.shapes.back().name).second)
+      src.fail(c, "link '" + link.name + "' has two collisions named '" + link.shapes.back().name +
+                      "'");
   }
   return link;
 }
 
-// depth-first from the root so parents come before children
-void add_subtree(const urdf::ModelInterface& urdf_model, const urdf::Link& l, int parent_joint,
-                 RobotModel& model, const std::string& file) {
-  Link link = to_link(l, file);
-  link.parent_joint = parent_joint;
-  const int index = static_cast<int>(model.links.size());
-  model.links.push_back(link);
-  for (const auto& j : l.child_joints) {
-    if (j->type != urdf::Joint::REVOLUTE) {
-      throw Error(located(file, 0, "joint '" + j->name + "' is not revolute"));
+struct JointElement {
+  Joint joint;
+  std::string parent, child;
+  const TiXmlElement* element = nullptr;
+  const TiXmlElement* parent_element = nullptr;
+  const TiXmlElement* child_element = nullptr;
+};
+
+const TiXmlElement* link_of(const Source& src, const TiXmlElement* j, const char* tag,
+                            std::string& name) {
+  const TiXmlElement* e = child(src, j, tag, "joint '" + element_name(j) + "'");
+  const char* link = e->Attribute("link");
+  if (!link) src.fail(e, "joint '" + element_name(j) + "' <" + tag + "> has no link");
+  name = link;
+  return e;
+}
+
+JointElement read_joint(const Source& src, const TiXmlElement* e) {
+  JointElement j;
+  j.element = e;
+  j.joint.name = element_name(e);
+  const std::string owner = "joint '" + j.joint.name + "'";
+  const char* type = e->Attribute("type");
+  if (!type || std::string(type) != "revolute")
+    src.fail(e, owner + " has unsupported type '" + (type ? type : "") + "' (revolute only)");
+  j.parent_element = link_of(src, e, "parent", j.parent);
+  j.child_element = link_of(src, e, "child", j.child);
+  j.joint.origin = origin_of(src, e);
+  const TiXmlElement* axis = e->FirstChildElement("axis");
+  const Vec3 a = axis ? attr_vec3(src, axis, "xyz", Vec3::UnitX()) : Vec3::UnitX();
+  if (a.norm() < 1e-9) src.fail(axis, owner + " has a zero axis");
+  j.joint.axis = a.normalized();
+  const TiXmlElement* limit = child(src, e, "limit", owner);
+  for (const char* key : {"effort", "velocity", "lower", "upper"}) {
+    if (!limit->Attribute(key)) src.fail(limit, owner + " has no " + key + " limit");
+  }
+  j.joint.lower = attr_double(src, limit, "lower");
+  j.joint.upper = attr_double(src, limit, "upper");
+  if (j.joint.lower >= j.joint.upper) src.fail(limit, owner + " has lower >= upper");
+  // the servo's stall torque and no-load speed: its torque-speed line needs both positive
+  j.joint.effort = attr_double(src, limit, "effort");
+  if (j.joint.effort <= 0)
+    src.fail(limit, owner + " needs a positive effort (stall torque), got " +
+                        limit->Attribute("effort"));
+  j.joint.velocity = attr_double(src, limit, "velocity");
+  if (j.joint.velocity <= 0)
+    src.fail(limit, owner + " needs a positive velocity (no-load speed), got " +
+                        limit->Attribute("velocity"));
+  return j;
+}
+
+// links in depth-first order from the root, children by joint name (urdfdom's order), with
+// an explicit stack: a long chain cannot overflow it
+void build_tree(const Source& src, std::vector<Link> links, std::vector<JointElement> joints,
+                const std::vector<const TiXmlElement*>& link_elements, RobotModel& model) {
+  std::map<std::string, int> by_name;
+  for (size_t i = 0; i < links.size(); ++i) by_name[links[i].name] = static_cast<int>(i);
+  std::vector<int> parent_joint(links.size(), -1);
+  std::vector<std::map<std::string, int>> children(links.size());
+  for (size_t k = 0; k < joints.size(); ++k) {
+    const JointElement& j = joints[k];
+    for (const auto& [l, e] : {std::pair(j.parent, j.parent_element), {j.child, j.child_element}}) {
+      if (!by_name.count(l))
+        src.fail(e, "joint '" + j.joint.name + "' names unknown link '" + l + "'");
     }
-    Joint joint;
-    joint.name = j->name;
-    joint.parent_link = index;
-    const auto& p = j->parent_to_joint_origin_transform.position;
-    const auto& r = j->parent_to_joint_origin_transform.rotation;
-    joint.origin = Pose{Vec3(p.x, p.y, p.z), Quat(r.w, r.x, r.y, r.z)};
-    joint.axis = Vec3(j->axis.x, j->axis.y, j->axis.z).normalized();
-    joint.lower = j->limits->lower;
-    joint.upper = j->limits->upper;
-    joint.effort = j->limits->effort;
-    joint.velocity = j->limits->velocity;
-    joint.child_link = static_cast<int>(model.links.size());
-    model.joints.push_back(joint);
-    const auto child = urdf_model.getLink(j->child_link_name);
-    add_subtree(urdf_model, *child, static_cast<int>(model.joints.size()) - 1, model, file);
+    const int c = by_name[j.child];
+    if (parent_joint[c] >= 0)
+      src.fail(j.child_element, "link '" + j.child + "' is the child of two joints");
+    parent_joint[c] = static_cast<int>(k);
+    children[by_name[j.parent]][j.joint.name] = static_cast<int>(k);
+  }
+  std::vector<int> roots;
+  for (size_t i = 0; i < links.size(); ++i)
+    if (parent_joint[i] < 0) roots.push_back(static_cast<int>(i));
+  if (roots.empty()) src.fail(link_elements.front(), "the joints form a cycle: no root link");
+  if (roots.size() > 1)
+    src.fail(link_elements[roots[1]], "link '" + links[roots[1]].name + "' is a second root (" +
+                                          "not the child of any joint)");
+  std::vector<int> index(links.size(), -1);
+  std::vector<int> stack{roots.front()};
+  while (!stack.empty()) {
+    const int l = stack.back();
+    stack.pop_back();
+    index[l] = static_cast<int>(model.links.size());
+    model.links.push_back(links[l]);
+    if (parent_joint[l] >= 0) {
+      Joint joint = joints[parent_joint[l]].joint;
+      joint.parent_link = index[by_name[joints[parent_joint[l]].parent]];
+      joint.child_link = index[l];
+      model.joints.push_back(joint);
+      model.links.back().parent_joint = static_cast<int>(model.joints.size()) - 1;
+    }
+    for (auto it = children[l].rbegin(); it != children[l].rend(); ++it)
+      stack.push_back(by_name[joints[it->second].child]);
+  }
+  for (size_t i = 0; i < links.size(); ++i) {
+    if (index[i] < 0)
+      src.fail(link_elements[i], "link '" + links[i].name + "' is on a cycle of joints");
   }
 }
 
-void check_elements(const Source& src, const TiXmlElement* robot) {
-  for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-    check_inertial(src, e);
+void read_ray(const Source& src, const TiXmlElement* e, Sensor& s) {
+  const std::string owner = "sensor '" + s.name + "'";
+  const TiXmlElement* ray = child(src, e, "ray", owner);
+  const TiXmlElement* scan = child(src, ray, "scan", owner);
+  const TiXmlElement* range = child(src, ray, "range", owner);
+  const TiXmlElement* h = child(src, scan, "horizontal", owner);
+  const TiXmlElement* v = child(src, scan, "vertical", owner);
+  s.horizontal_samples = attr_int(src, h, "samples", 1, kMaxRaySamples);
+  s.horizontal_min = attr_double(src, h, "min_angle");
+  s.horizontal_max = attr_double(src, h, "max_angle");
+  s.vertical_samples = attr_int(src, v, "samples", 1, kMaxRaySamples);
+  s.vertical_min = attr_double(src, v, "min_angle");
+  s.vertical_max = attr_double(src, v, "max_angle");
+  if (s.horizontal_samples * s.vertical_samples > kMaxRaySamples)
+    src.fail(scan, owner + " has more than " + std::to_string(kMaxRaySamples) + " rays");
+  s.range_min = attr_double(src, range, "min");
+  s.range_max = attr_double(src, range, "max");
+  if (s.range_min < 0 || s.range_max <= s.range_min)
+    src.fail(range, owner + " needs 0 <= min < max");
+}
+
+// a contact sensor senses one collision shape of its link: a sphere, the foot
+void read_contact(const Source& src, const TiXmlElement* e, const RobotModel& model, Sensor& s) {
+  const TiXmlElement* c = child(src, e, "contact", "sensor '" + s.name + "'");
+  if (!c->Attribute("collision")) src.fail(c, "sensor '" + s.name + "' needs collision=...");
+  s.collision = c->Attribute("collision");
+  s.threshold_n = attr_double(src, c, "threshold");
+  for (const Shape& shape : model.links[s.link].shapes) {
+    if (shape.name == s.collision && shape.type == ShapeType::kSphere) return;
   }
-  for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
-    check_joint(src, e);
+  src.fail(c, "sensor '" + s.name + "' needs a sphere collision '" + s.collision + "' on link '" +
+                  model.links[s.link].name + "'");
+}
+
+Sensor read_sensor(const Source& src, const TiXmlElement* e, const RobotModel& model) {
+  Sensor s;
+  s.name = element_name(e);
+  const TiXmlElement* parent = child(src, e, "parent", "sensor '" + s.name + "'");
+  const char* link = parent->Attribute("link");
+  if (!link) src.fail(parent, "sensor '" + s.name + "' needs <parent link=...>");
+  s.link = model.link_index(link);
+  if (s.link < 0) src.fail(parent, "sensor '" + s.name + "' names unknown link '" + link + "'");
+  const TiXmlElement* o = e->FirstChildElement("origin");
+  const Vec3 rpy = o ? attr_vec3(src, o, "rpy", Vec3::Zero()) : Vec3::Zero();
+  s.origin = Pose{o ? attr_vec3(src, o, "xyz", Vec3::Zero()) : Vec3::Zero(),
+                  quat_from_rpy(rpy.x(), rpy.y(), rpy.z())};
+  const char* type = e->Attribute("type");
+  const std::string t = type ? type : "";
+  if (t == "contact") {
+    s.type = SensorType::kContact;
+    read_contact(src, e, model, s);
+  } else if (t == "infrared" || t == "ultrasonic") {
+    s.type = t == "infrared" ? SensorType::kInfrared : SensorType::kUltrasonic;
+    read_ray(src, e, s);
+  } else {
+    src.fail(e, "sensor '" + s.name + "' has unknown type '" + t +
+                    "' (contact, infrared, ultrasonic)");
   }
+  return s;
+}
+
+// before tinyxml, whose parser recurses once per nesting level: size and depth bounded
+void check_xml_text(const std::string& xml, const std::string& file) {
+  if (xml.size() > kMaxUrdfBytes)
+    throw Error(located(file, 0, "is larger than 4 MiB (not a robot description)"));
+  int depth = 0, line = 1;
+  for (size_t i = 0; i < xml.size(); ++i) {
+    if (xml[i] == '\n') ++line;
+    if (xml[i] != '<' || i + 1 >= xml.size()) continue;
+    const char next = xml[i + 1];
+    if (next == '/') {
+      --depth;
+    } else if (next != '!' && next != '?') {
+      const size_t close = xml.find('>', i);
+      if (close == std::string::npos) break;  // tinyxml names the error
+      if (xml[close - 1] != '/' && ++depth > kMaxXmlDepth)
+        throw Error(located(file, line, "XML nested deeper than " + std::to_string(kMaxXmlDepth) +
+                                            " elements"));
+    }
+  }
+}
+
+void check_with_urdfdom(const std::string& xml, const std::string& file) {
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  if (!urdf::parseURDF(xml))
+    throw Error(located(file, 0, "urdfdom rejected the model (an element it cannot read)"));
 }
 
 }  // namespace
 
 RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   const Source src{source_name};
+  check_xml_text(xml, source_name);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {
@@ -264,32 +378,48 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
         located(source_name, doc.ErrorRow(), std::string("malformed XML: ") + doc.ErrorDesc()));
   }
   const TiXmlElement* robot = doc.RootElement();
-  if (!robot || std::string(robot->Value()) != "robot") {
+  if (!robot || std::string(robot->Value()) != "robot")
     src.fail(robot, "the root element is not <robot>");
+  std::vector<Link> links;
+  std::vector<const TiXmlElement*> link_elements;
+  std::set<std::string> names;
+  for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
+    if (links.size() == kMaxLinks)
+      src.fail(e, "more than " + std::to_string(kMaxLinks) + " links");
+    links.push_back(read_link(src, e));
+    link_elements.push_back(e);
+    if (!names.insert(links.back().name).second)
+      src.fail(e, "a second link named '" + links.back().name + "'");
   }
-  check_elements(src, robot);
-  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
-  const auto urdf_model = urdf::parseURDF(xml);
-  if (!urdf_model) {
-    throw Error(located(source_name, 0,
-                        "urdfdom rejected the model (a missing link, a loop or a bad value)"));
+  if (links.empty()) src.fail(robot, "the robot has no <link>");
+  std::vector<JointElement> joints;
+  names.clear();
+  for (auto* e = robot->FirstChildElement("joint"); e; e = e->NextSiblingElement("joint")) {
+    joints.push_back(read_joint(src, e));
+    if (!names.insert(joints.back().joint.name).second)
+      src.fail(e, "a second joint named '" + joints.back().joint.name + "'");
   }
   RobotModel model;
-  model.name = urdf_model->getName();
+  model.name = robot->Attribute("name") ? robot->Attribute("name") : "";
   model.source = source_name;
-  add_subtree(*urdf_model, *urdf_model->getRoot(), -1, model, source_name);
-  for (auto* e = robot->FirstChildElement("sensor"); e; e = e->NextSiblingElement("sensor")) {
-    model.sensors.push_back(parse_sensor(src, e, model));
-  }
+  build_tree(src, std::move(links), std::move(joints), link_elements, model);
+  check_with_urdfdom(xml, source_name);
+  for (auto* e = robot->FirstChildElement("sensor"); e; e = e->NextSiblingElement("sensor"))
+    model.sensors.push_back(read_sensor(src, e, model));
   return model;
 }
 
 RobotModel load_urdf(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(located(path, 0, "cannot open the URDF file"));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parse_urdf(buffer.str(), path);
+  std::string text;
+  char buf[65536];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxUrdfBytes)
+      throw Error(located(path, 0, "is larger than 4 MiB (not a robot description)"));
+  }
+  return parse_urdf(text, path);
 }
 
 }  // namespace amosclimb

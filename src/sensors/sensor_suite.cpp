@@ -31,7 +31,7 @@ JointLayout JointLayout::from(const RobotModel& model) {
 }
 
 SensorSuite::SensorSuite(const RobotModel& model, const SensorsConfig& config, std::uint64_t seed)
-    : model_(model), config_(config), layout_(JointLayout::from(model)), rng_(seed) {
+    : config_(config), layout_(JointLayout::from(model)), rng_(seed) {
   for (int leg = 0; leg < kLegs; ++leg) {
     fc_[leg] = find_sensor(model, std::string("fc_") + leg_name(leg), SensorType::kContact);
     ir_[leg] = *find_sensor(model, std::string("ir_") + leg_name(leg), SensorType::kInfrared);

@@ -68,7 +68,10 @@ const BadInput kCases[] = {
     {"duplicate_key", "duration: 1\nduration: 2\n", "run {D}/f.yaml",
      "{D}/f.yaml:2:1: error: duplicate key 'duration'"},
     {"second_document", "duration: 1\n---\nduration: 2\n", "run {D}/f.yaml",
-     "{D}/f.yaml:3:1: error: a second YAML document"},
+     "{D}/f.yaml:2:1: error: a second YAML document"},
+    // yaml-cpp's LoadAll loops forever on this (found by fuzz_scenario)
+    {"stray_comma_hang", " ,t[ rcurp\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:2: error: not YAML that can be read"},
     {"nan", "duration: .nan\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:11: error: 'duration' must be finite"},
     {"dt_tiny", "world: {dt: 0.00001}\n", "run {D}/f.yaml",
@@ -243,6 +246,117 @@ const BadInput kCases[] = {
 
 INSTANTIATE_TEST_SUITE_P(Classes, BadInputTest, ::testing::ValuesIn(kCases),
                          [](const ::testing::TestParamInfo<BadInput>& i) {
+                           return std::string(i.param.name);
+                         });
+
+
+// the urdf table: the shipped amos ii model with one edit, run through a scenario that uses it.
+// "{L}" in the expectation is the line of the edit.
+struct BadUrdf {
+  const char* name;
+  const char* find;
+  const char* replace;
+  const char* expect;
+};
+
+class BadUrdfTest : public ::testing::TestWithParam<BadUrdf> {};
+
+// a robot of n links in one chain, or one link nested n elements deep
+std::string generated_urdf(const std::string& name) {
+  std::string xml = "<robot name=\"big\">\n";
+  const std::string inertial =
+      "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" "
+      "izz=\"1\"/></inertial>";
+  if (name == "deep_xml") {
+    xml += "<link name=\"a\">";
+    for (int i = 0; i < 40000; ++i) xml += "<x>";
+    return xml;
+  }
+  const int links = name == "long_chain" ? 2000 : 40000;
+  for (int i = 0; i < links; ++i) {
+    xml += "<link name=\"l" + std::to_string(i) + "\">" + inertial + "</link>\n";
+    if (i > 0)
+      xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"revolute\"><parent link=\"l" +
+             std::to_string(i - 1) + "\"/><child link=\"l" + std::to_string(i) +
+             "\"/><limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>\n";
+  }
+  return xml + "</robot>\n";
+}
+
+TEST_P(BadUrdfTest, ExitsTwoNamingTheUrdfLine) {
+  const BadUrdf& c = GetParam();
+  const std::string dir = test::temp_dir(std::string("bad_urdf_") + c.name);
+  std::string xml = test::read_file(test::amos2_urdf());
+  int line = 0;
+  if (std::string(c.find).empty()) {
+    xml = generated_urdf(c.name);
+  } else {
+    const auto at = xml.find(c.find);
+    ASSERT_NE(at, std::string::npos) << c.find;
+    line = 1 + static_cast<int>(std::count(xml.begin(), xml.begin() + at, '\n'));
+    xml.replace(at, std::string(c.find).size(), c.replace);
+  }
+  test::write_file(dir + "/robot.urdf", xml);
+  const auto r = test::run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                               " --set robot.urdf=" + dir + "/robot.urdf --trace " + dir +
+                               "/trace.csv");
+  const std::string expect =
+      replaced(replaced(c.expect, "{L}", std::to_string(line)), "{D}", dir);
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir + "/trace.csv"));
+}
+
+const BadUrdf kUrdfCases[] = {
+    {"hex_mass", "<mass value=\"1.9800\"/>", "<mass value=\"0x10\"/>",
+     "{D}/robot.urdf:{L}: error: <mass> attribute 'value' is not a finite decimal number: '0x10'"},
+    {"nan_foot_radius", "<sphere radius=\"0.012\"/>", "<sphere radius=\"nan\"/>",
+     "{D}/robot.urdf:{L}: error: <sphere> attribute 'radius' is not a finite decimal number"},
+    {"text_foot_radius", "<sphere radius=\"0.012\"/>", "<sphere radius=\"big\"/>",
+     "{D}/robot.urdf:{L}: error: <sphere> attribute 'radius' is not a finite decimal number"},
+    {"zero_foot_radius", "<sphere radius=\"0.012\"/>", "<sphere radius=\"0\"/>",
+     "{D}/robot.urdf:{L}: error: <sphere> attribute 'radius' must be > 0"},
+    {"nan_trunk_box", "<geometry><box size=\"0.3 0.066 0.071\"/></geometry>\n    </collision>",
+     "<geometry><box size=\"0.3 nan 0.071\"/></geometry>\n    </collision>",
+     "{D}/robot.urdf:{L}: error: <box> attribute 'size' is not a finite decimal number"},
+    {"trunk_without_collision",
+     "<collision name=\"trunk_rear_box\">\n      <origin xyz=\"-0.06 0 0\" rpy=\"0 0 0\"/>\n      "
+     "<geometry><box size=\"0.3 0.066 0.071\"/></geometry>\n    </collision>",
+     "", "{D}/robot.urdf: error: link 'trunk_rear' needs a box collision shape"},
+    {"foot_sensor_shape_missing", "<contact collision=\"R1_tibia_foot\"",
+     "<contact collision=\"R1_tibia_toe\"",
+     "{D}/robot.urdf:{L}: error: sensor 'fc_R1' needs a sphere collision 'R1_tibia_toe'"},
+    {"samples_huge", "<horizontal samples=\"1\"", "<horizontal samples=\"1e12\"",
+     "{D}/robot.urdf:{L}: error: <horizontal> attribute 'samples' must be a whole number 1..10000"},
+    {"samples_fraction", "<vertical samples=\"1\"", "<vertical samples=\"2.5\"",
+     "{D}/robot.urdf:{L}: error: <vertical> attribute 'samples' must be a whole number"},
+    {"rays_product", "<horizontal samples=\"1\" min_angle=\"0\" max_angle=\"0\"/>\n        "
+                     "<vertical samples=\"1\"",
+     "<horizontal samples=\"1000\" min_angle=\"0\" max_angle=\"0\"/>\n        "
+     "<vertical samples=\"1000\"",
+     "error: sensor 'ir_R1' has more than 10000 rays"},
+    {"velocity_zero", "effort=\"2.9\" velocity=\"6.160\"", "effort=\"2.9\" velocity=\"0\"",
+     "{D}/robot.urdf:{L}: error: joint 'R1_TC' needs a positive velocity (no-load speed), got 0"},
+    {"effort_negative", "effort=\"2.9\" velocity=\"6.160\"", "effort=\"-1\" velocity=\"6.160\"",
+     "{D}/robot.urdf:{L}: error: joint 'R1_TC' needs a positive effort (stall torque), got -1"},
+    {"origin_two_numbers", "<origin xyz=\"0.0850 -0.08 0\"", "<origin xyz=\"0.0850 -0.08\"",
+     "{D}/robot.urdf:{L}: error: <origin> attribute 'xyz' needs 3 numbers"},
+    {"fixed_joint", "<joint name=\"R1_TC\" type=\"revolute\">",
+     "<joint name=\"R1_TC\" type=\"fixed\">",
+     "{D}/robot.urdf:{L}: error: joint 'R1_TC' has unsupported type 'fixed' (revolute only)"},
+    {"cycle", "<parent link=\"trunk_rear\"/>\n    <child link=\"trunk_front\"/>",
+     "<parent link=\"R1_tibia\"/>\n    <child link=\"trunk_front\"/>",
+     "error: link 'trunk_front' is on a cycle of joints"},
+    {"unknown_child", "<child link=\"R1_coxa\"/>", "<child link=\"R1_hip\"/>",
+     "{D}/robot.urdf:{L}: error: joint 'R1_TC' names unknown link 'R1_hip'"},
+    {"deep_xml", "", "", "{D}/robot.urdf:2: error: XML nested deeper than 32 elements"},
+    {"long_chain", "", "", "error: more than 512 links"},
+    {"huge_chain", "", "", "{D}/robot.urdf: error: is larger than 4 MiB"},
+};
+
+INSTANTIATE_TEST_SUITE_P(Urdf, BadUrdfTest, ::testing::ValuesIn(kUrdfCases),
+                         [](const ::testing::TestParamInfo<BadUrdf>& i) {
                            return std::string(i.param.name);
                          });
 

@@ -28,7 +28,6 @@ class SensorSuite {
   const JointLayout& layout() const { return layout_; }
 
  private:
-  const RobotModel& model_;
   SensorsConfig config_;
   JointLayout layout_;
   std::array<const Sensor*, kLegs> fc_{};

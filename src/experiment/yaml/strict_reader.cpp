@@ -10,6 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/experiment.hpp"
 
@@ -322,21 +325,62 @@ void check_node(const YAML::Node& n, const std::string& path, int depth) {
   }
 }
 
+// yaml-cpp 0.7's LoadAll never ends on some malformed text (a stray ',' at the top level
+// yields empty documents forever), so documents are counted here, stopping at the second
+class DocumentProbe : public YAML::EventHandler {
+ public:
+  YAML::Mark start;
+  bool only_null = true;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    start = mark;
+    only_null = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override { only_null = false; }
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    only_null = false;
+  }
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    only_null = false;
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    only_null = false;
+  }
+  void OnMapEnd() override {}
+};
+
+void check_single_document(const std::string& text, const std::string& path) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentProbe probe;
+  if (!parser.HandleNextDocument(probe)) return;
+  const bool first_empty = probe.only_null;
+  const YAML::Mark first = probe.start;
+  if (!parser.HandleNextDocument(probe)) return;
+  if (first_empty && probe.only_null && probe.start.pos == first.pos)
+    throw Error(mark_text(path, probe.start) + "error: not YAML that can be read (a stray ',' " +
+                "or bracket at the top level?)");
+  throw Error(mark_text(path, probe.start) + "error: a second YAML document (one per file)");
+}
+
 }  // namespace
 
 YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   if (text.size() > kMaxYamlBytes)
     throw Error(located(path, 0, "is larger than 1 MiB (not a scenario or experiment)"));
   check_nesting(text, path);
-  std::vector<YAML::Node> docs;
+  YAML::Node root;
   try {
-    docs = YAML::LoadAll(text);
+    check_single_document(text, path);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw Error(mark_text(path, e.mark) + "error: " + e.msg);
   }
-  if (docs.size() > 1)
-    throw Error(mark_text(path, docs[1].Mark()) + "error: a second YAML document (one per file)");
-  YAML::Node root = docs.empty() ? YAML::Node() : docs.front();
   check_node(root, path, 0);
   return root;
 }
