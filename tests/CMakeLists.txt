@@ -46,3 +46,22 @@ set_tests_properties(install_relocatable PROPERTIES TIMEOUT 120)
 add_executable(bench_results ${CMAKE_CURRENT_SOURCE_DIR}/bench/results_bench.cpp)
 target_link_libraries(bench_results PRIVATE amosclimb_core)
 amosclimb_warnings(bench_results)
+
+# the fuzz targets replayed without libfuzzer on their seeds and on every input that once
+# crashed (tests/fuzz/regressions/TARGET/); the fuzzing itself is scripts/fuzz.sh
+foreach(target urdf scenario set experiment record baseline)
+  set(fuzz_dir ${CMAKE_SOURCE_DIR}/tests/fuzz)
+  add_executable(fuzz_replay_${target} ${fuzz_dir}/fuzz_${target}.cpp ${fuzz_dir}/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE amosclimb_core)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE
+    AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  amosclimb_warnings(fuzz_replay_${target})
+  set(inputs ${CMAKE_SOURCE_DIR}/models/amos2/amos2.urdf)
+  if(IS_DIRECTORY ${fuzz_dir}/regressions/${target})
+    list(APPEND inputs ${fuzz_dir}/regressions/${target})
+  endif()
+  if(IS_DIRECTORY ${fuzz_dir}/corpus/${target})
+    list(APPEND inputs ${fuzz_dir}/corpus/${target})
+  endif()
+  add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
+endforeach()

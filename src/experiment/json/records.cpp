@@ -2,6 +2,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -22,6 +23,26 @@ json text_or_null(const std::string& s) {
 
 std::string text_of(const json& j, const char* key) {
   return j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "";
+}
+
+// a whole number that fits T exactly: json floats, negatives for unsigned and overflow refused
+template <typename T>
+T whole(const json& v, const std::string& key) {
+  const auto lo = static_cast<long double>(std::numeric_limits<T>::lowest());
+  const auto hi = static_cast<long double>(std::numeric_limits<T>::max());
+  if (v.is_number_unsigned() && static_cast<long double>(v.get<std::uint64_t>()) <= hi)
+    return static_cast<T>(v.get<std::uint64_t>());
+  if (v.is_number_integer() && !v.is_number_unsigned()) {
+    const auto i = v.get<std::int64_t>();
+    if (static_cast<long double>(i) >= lo && static_cast<long double>(i) <= hi)
+      return static_cast<T>(i);
+  }
+  throw Error("'" + key + "' must be a whole number in range, got " + v.dump());
+}
+
+template <typename T>
+T whole_at(const json& j, const char* key) {
+  return whole<T>(j.at(key), key);
 }
 
 double number_of(const json& j, const char* key, double fallback = 0.0) {
@@ -156,11 +177,11 @@ TrialResult result_from_json(const json& j) {
   r.max_drive_power_w = number_of(j, "max_drive_power_w");
   r.foot_friction_p95 = number_of(j, "foot_friction_p95");
   r.foot_friction_max = number_of(j, "foot_friction_max");
-  r.seed = j.value("seed", std::uint64_t{0});
+  r.seed = j.contains("seed") ? whole_at<std::uint64_t>(j, "seed") : 0;
   r.sim_time_s = number_of(j, "sim_time_s");
   r.wall_time_s = number_of(j, "wall_time_s");
   r.real_time_factor = number_of(j, "real_time_factor");
-  r.steps = j.value("steps", 0L);
+  r.steps = j.contains("steps") ? whole_at<long>(j, "steps") : 0;
   r.max_torque_ratio = number_of(j, "max_torque_ratio");
   r.max_torque_joint = text_of(j, "max_torque_joint");
   r.max_stop_torque_ratio = number_of(j, "max_stop_torque_ratio");
@@ -215,9 +236,10 @@ TrialRecord record_from_json(const std::string& text, const std::string& source)
     const auto j = json::parse(text);
     TrialRecord r;
     r.id = j.at("id").get<std::string>();
-    r.index = j.at("index").get<int>();
-    r.trial = j.at("trial").get<int>();
-    r.seed = j.at("seed").get<std::uint64_t>();
+    r.index = whole_at<int>(j, "index");
+    r.trial = whole_at<int>(j, "trial");
+    r.seed = whole_at<std::uint64_t>(j, "seed");
+    if (r.index < 0 || r.trial < 0) throw Error("'index' and 'trial' must be >= 0");
     r.cell = pairs_from(j.at("cell"));
     r.drawn = pairs_from(j.value("drawn", json::array()));
     if (j.contains("height_m") && j["height_m"].is_number())
@@ -268,7 +290,7 @@ SweepSummary read_summary(const std::string& path) {
   try {
     const auto j = json::parse(in);
     SweepSummary s;
-    s.schema_version = j.value("schema_version", 1);
+    s.schema_version = j.contains("schema_version") ? whole_at<int>(j, "schema_version") : 1;
     if (s.schema_version != kSummarySchemaVersion)
       throw Error(located(path, 0,
                           "summary schema version " + std::to_string(s.schema_version) +
@@ -281,19 +303,20 @@ SweepSummary read_summary(const std::string& path) {
     for (const auto& c : j.at("cells")) {
       CellSummary cs;
       cs.values = values_from(c.at("values"), s.keys);
-      cs.trials = c.at("trials").get<int>();
-      cs.successes = c.at("successes").get<int>();
+      cs.trials = whole_at<int>(c, "trials");
+      cs.successes = whole_at<int>(c, "successes");
       cs.rate = c.at("rate").get<double>();
       cs.wilson_lo = c.at("wilson95").at(0).get<double>();
       cs.wilson_hi = c.at("wilson95").at(1).get<double>();
-      cs.outcomes = c.at("outcomes").get<std::map<std::string, int>>();
+      for (const auto& [name, count] : c.at("outcomes").items())
+        cs.outcomes[name] = whole<int>(count, "outcomes." + name);
       if (c.contains("time_to_climb_s") && c["time_to_climb_s"].is_object()) {
         const auto& t = c["time_to_climb_s"];
         cs.time_to_climb_s = Quartiles{t.at("q1"), t.at("median"), t.at("q3")};
       }
       if (c.contains("reference") && c["reference"].is_object())
-        cs.reference =
-            ReferencePoint{0.0, c["reference"].at("successes"), c["reference"].at("trials")};
+        cs.reference = ReferencePoint{0.0, whole_at<int>(c["reference"], "successes"),
+                                      whole_at<int>(c["reference"], "trials")};
       s.cells.push_back(cs);
     }
     return s;
