@@ -6,6 +6,10 @@ const char* to_string(StepMethod m) {
   return m == StepMethod::kQuickStep ? "quickstep" : "worldstep";
 }
 
+const char* to_string(Engine e) {
+  return e == Engine::kMujoco ? "mujoco" : "ode";
+}
+
 const char* to_string(ServoModel m) {
   return m == ServoModel::kIdeal ? "ideal" : "torque_speed";
 }

@@ -9,6 +9,9 @@ namespace amosclimb {
 
 enum class StepMethod { kWorldStep, kQuickStep };
 
+// which physics engine steps the world (README "Two engines")
+enum class Engine { kOde, kMujoco };
+
 struct ContactConfig {
   double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
   double body_friction = 0.35;  // mu cap for the smooth trunk and leg shells on anything [-]
@@ -18,6 +21,7 @@ struct ContactConfig {
 };
 
 struct WorldConfig {
+  Engine engine = Engine::kOde;
   double dt = 0.01;  // physics step [s]
   StepMethod step = StepMethod::kWorldStep;
   int quickstep_iterations = 20;
@@ -58,6 +62,7 @@ struct ServoConfig {
 };
 
 const char* to_string(StepMethod m);
+const char* to_string(Engine e);
 const char* to_string(ServoModel m);
 
 }  // namespace amosclimb

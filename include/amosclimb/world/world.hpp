@@ -1,8 +1,9 @@
 #pragma once
-// one trial's physics: an ode world built from a RobotModel, owned and freed by this object.
+// one trial's physics, built from a RobotModel by the scenario's engine (ode or mujoco).
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "amosclimb/model/robot_model.hpp"
@@ -25,6 +26,9 @@ struct GeomView {
 
 // what touched the environment during the last step
 enum ContactFlags : unsigned { kTouchGround = 1u, kTouchObstacle = 2u };
+
+// whether this build can step the engine (mujoco is optional at build time)
+bool engine_available(Engine engine);
 
 class World {
  public:
@@ -67,6 +71,10 @@ class World {
   double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const;
 
   std::vector<GeomView> geoms() const;
+
+  // as the engine holds them (cross-engine checks): total mass [kg], a joint's range [rad]
+  double engine_mass() const;
+  std::pair<double, double> engine_joint_range(int joint) const;
 
   // wall time spent so far in collision detection and in the ode step [s]
   double collision_seconds() const;

@@ -7,6 +7,7 @@ const std::vector<KeyDoc>& key_docs() {
   static const std::vector<KeyDoc> docs{
       {"name", "-", "scenario name (default: the file name)"},
       {"duration", "s", "simulated time of a trial"},
+      {"world.engine", "-", "physics engine: ode (the default) or mujoco (the cross-check)"},
       {"world.dt", "s", "physics step (at most 0.02)"},
       {"world.step", "-",
        "ODE stepper: worldstep (exact LCP, the default) or quickstep (iterative)"},

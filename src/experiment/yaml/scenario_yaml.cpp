@@ -53,6 +53,10 @@ StepObstacle read_step(StrictMap m) {
 
 void read_world(StrictMap m, Scenario& s) {
   WorldConfig& w = s.world;
+  w.engine =
+      m.choice("engine", "ode", {"ode", "mujoco"}) == "mujoco" ? Engine::kMujoco : Engine::kOde;
+  if (!engine_available(w.engine))
+    m.fail("engine", "mujoco: this build has no MuJoCo (install libmujoco-dev and rebuild)");
   w.dt = m.positive("dt", w.dt);
   if (w.dt > 0.02 || w.dt < 1e-4) m.fail("dt", "must be 0.0001..0.02 s");
   w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep"

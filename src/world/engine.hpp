@@ -1,0 +1,53 @@
+#pragma once
+// what a physics engine provides to World: one implementation per engine, each in its own
+// folder and the only includer of its engine's headers (ode/, mujoco/).
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/world/config.hpp"
+#include "amosclimb/world/world.hpp"
+
+namespace amosclimb {
+
+class WorldEngine {
+ public:
+  virtual ~WorldEngine() = default;
+  // targets are already clamped inside the joint range
+  virtual void set_targets(const std::vector<double>& targets) = 0;
+  virtual StepStatus step() = 0;
+  virtual double time() const = 0;
+  virtual double joint_angle(int joint) const = 0;
+  virtual double joint_rate(int joint) const = 0;
+  virtual double joint_torque(int joint) const = 0;
+  virtual Pose link_pose(int link) const = 0;
+  virtual Vec3 link_com(int link) const = 0;
+  virtual Vec3 link_velocity(int link) const = 0;
+  virtual double shape_normal_force(int link, int shape) const = 0;
+  virtual double shape_tangential_force(int link, int shape) const = 0;
+  virtual unsigned link_contacts(int link) const = 0;
+  virtual double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const = 0;
+  // what the engine itself holds, for cross-checks: total mass [kg], joint range [rad]
+  virtual double total_mass() const = 0;
+  virtual std::pair<double, double> joint_range(int joint) const = 0;
+  virtual double collision_seconds() const = 0;
+  virtual double solver_seconds() const = 0;
+};
+
+struct EngineSetup {
+  const RobotModel& model;
+  const WorldConfig& config;
+  const ServoConfig& servo;
+  const std::vector<BoxObstacle>& obstacles;
+  const Pose& base;
+  const std::vector<double>& angles;
+};
+
+std::unique_ptr<WorldEngine> make_ode_world(const EngineSetup& setup);
+void seed_ode_solver(std::uint64_t seed);
+// throws an Error when this build has no mujoco
+std::unique_ptr<WorldEngine> make_mujoco_world(const EngineSetup& setup);
+bool mujoco_available();
+
+}  // namespace amosclimb

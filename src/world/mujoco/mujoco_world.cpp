@@ -1,0 +1,409 @@
+// the mujoco door: the same RobotModel as generated mjcf, the same servo law, contacts mapped
+// from the ode materials, rays by mj_ray. README "Two engines" has the mapping.
+#include <mujoco/mujoco.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <sstream>
+
+#include "../engine.hpp"
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/world/servo.hpp"
+
+namespace amosclimb {
+namespace {
+
+constexpr int kEnvGroup = 1;  // geom group of the ground and obstacles, the only ones rays see
+
+[[noreturn]] void mujoco_failure(const char* msg) {
+  std::fprintf(stderr, "amosclimb: error: mujoco gave up (%s)\n", msg);
+  std::fflush(nullptr);
+  std::_Exit(3);
+}
+
+void quiet_warning(const char*) {}  // warnings are read from mjData instead
+
+void init_mujoco_once() {
+  static std::once_flag flag;
+  std::call_once(flag, [] {
+    mju_user_error = &mujoco_failure;
+    mju_user_warning = &quiet_warning;
+  });
+}
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string vec_text(const Vec3& v) {
+  return num(v.x()) + " " + num(v.y()) + " " + num(v.z());
+}
+
+std::string quat_text(const Quat& q) {
+  return num(q.w()) + " " + num(q.x()) + " " + num(q.y()) + " " + num(q.z());
+}
+
+std::string pose_attrs(const Pose& p) {
+  return " pos=\"" + vec_text(p.position) + "\" quat=\"" + quat_text(p.rotation) + "\"";
+}
+
+std::string geom_size(const Shape& s) {
+  switch (s.type) {
+    case ShapeType::kBox:
+      return "type=\"box\" size=\"" + vec_text(0.5 * s.size) + "\"";
+    case ShapeType::kCapsule:
+      return "type=\"capsule\" size=\"" + num(s.radius) + " " + num(0.5 * s.length) + "\"";
+    case ShapeType::kSphere:
+      return "type=\"sphere\" size=\"" + num(s.radius) + "\"";
+  }
+  return "";
+}
+
+// mujoco's contact (timeconst, dampratio) from ode's spring and damper per contact point, for the
+// mass one foot carries: the same natural frequency and damping ratio
+std::string contact_solref(const ContactConfig& c, double foot_mass) {
+  const double omega = std::sqrt(c.stiffness / foot_mass);
+  const double zeta = c.damping / (2.0 * std::sqrt(c.stiffness * foot_mass));
+  return num(1.0 / (omega * zeta)) + " " + num(zeta);
+}
+
+double pair_friction(const Shape& robot, double surface, const ContactConfig& c) {
+  return robot.type == ShapeType::kSphere ? surface : std::min(surface, c.body_friction);
+}
+
+struct MjcfBuilder {
+  const EngineSetup& s;
+  std::ostringstream xml;
+  std::vector<std::vector<int>> children;  // joints by parent link
+
+  std::string shape_name(int link, int shape) const {
+    return "g" + std::to_string(link) + "_" + std::to_string(shape);
+  }
+
+  void body(int link, int depth) {
+    const Link& l = s.model.links[link];
+    const std::string indent(2 * depth + 4, ' ');
+    const double k = s.config.mass_scale;
+    const Mat3 in = k * l.inertia;
+    xml << indent << "<inertial pos=\"" << vec_text(l.com) << "\" mass=\"" << num(k * l.mass)
+        << "\" fullinertia=\"" << num(in(0, 0)) << " " << num(in(1, 1)) << " " << num(in(2, 2))
+        << " " << num(in(0, 1)) << " " << num(in(0, 2)) << " " << num(in(1, 2)) << "\"/>\n";
+    for (size_t g = 0; g < l.shapes.size(); ++g) {
+      xml << indent << "<geom name=\"" << shape_name(link, static_cast<int>(g)) << "\" "
+          << geom_size(l.shapes[g]) << pose_attrs(l.shapes[g].origin) << "/>\n";
+    }
+    for (int j : children[link]) {
+      const Joint& jt = s.model.joints[j];
+      const double stall = stall_torque(jt, s.servo);
+      xml << indent << "<body name=\"" << s.model.links[jt.child_link].name << "\""
+          << pose_attrs(jt.origin) << ">\n";
+      // the motor's back-emf line stall / no-load, integrated implicitly by mujoco as damping
+      xml << indent << "  <joint name=\"" << jt.name << "\" type=\"hinge\" axis=\""
+          << vec_text(jt.axis) << "\" limited=\"true\" range=\"" << num(jt.lower) << " "
+          << num(jt.upper) << "\" damping=\"" << num(stall / jt.velocity) << "\"/>\n";
+      body(jt.child_link, depth + 1);
+      xml << indent << "</body>\n";
+    }
+  }
+
+  void contacts(double foot_mass) {
+    const ContactConfig& c = s.config.contact;
+    const std::string solref = contact_solref(c, foot_mass);
+    xml << "  <contact>\n";
+    for (size_t l = 0; l < s.model.links.size(); ++l) {
+      const auto& shapes = s.model.links[l].shapes;
+      for (size_t g = 0; g < shapes.size(); ++g) {
+        for (size_t e = 0; e <= s.obstacles.size(); ++e) {
+          const double surface = e == 0 ? c.friction : s.obstacles[e - 1].friction;
+          const double mu = pair_friction(shapes[g], surface, c);
+          xml << "    <pair geom1=\"" << shape_name(static_cast<int>(l), static_cast<int>(g))
+              << "\" geom2=\"env" << e << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu)
+              << " 0 0 0\" solref=\"" << solref << "\"/>\n";
+        }
+      }
+    }
+    xml << "  </contact>\n";
+  }
+
+  std::string build(double dt) {
+    children.assign(s.model.links.size(), {});
+    for (size_t j = 0; j < s.model.joints.size(); ++j)
+      children[s.model.joints[j].parent_link].push_back(static_cast<int>(j));
+    const Vec3& g = s.config.gravity;
+    xml << "<mujoco model=\"" << s.model.name << "\">\n"
+        << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
+        << "  <option timestep=\"" << num(dt) << "\" gravity=\"" << vec_text(g)
+        << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
+        << "  <size nconmax=\"400\" njmax=\"2000\"/>\n"
+        << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n"
+        << "  <worldbody>\n"
+        << "    <geom name=\"env0\" type=\"plane\" size=\"0 0 1\" group=\"" << kEnvGroup
+        << "\"/>\n";
+    for (size_t i = 0; i < s.obstacles.size(); ++i) {
+      const BoxObstacle& o = s.obstacles[i];
+      xml << "    <geom name=\"env" << i + 1 << "\" type=\"box\" size=\"" << vec_text(0.5 * o.size)
+          << "\" pos=\"" << vec_text(o.center) << "\" euler=\"0 0 " << num(o.yaw) << "\" group=\""
+          << kEnvGroup << "\"/>\n";
+    }
+    xml << "    <body name=\"" << s.model.links[0].name << "\">\n      <freejoint/>\n";
+    body(0, 1);
+    xml << "    </body>\n  </worldbody>\n";
+    const double total = s.model.total_mass() * s.config.mass_scale;
+    contacts(total / 6.0);
+    xml << "</mujoco>\n";
+    return xml.str();
+  }
+};
+
+}  // namespace
+
+bool mujoco_available() {
+  return true;
+}
+
+class MujocoWorld final : public WorldEngine {
+ public:
+  explicit MujocoWorld(const EngineSetup& s) : model_(s.model), config_(s.config), servo_(s.servo) {
+    init_mujoco_once();
+    if (servo_.model != ServoModel::kTorqueSpeed)
+      throw Error("servo.model " + std::string(to_string(servo_.model)) +
+                  ": mujoco has only the torque_speed servo (use world.engine ode)");
+    substeps_ = std::max(1, static_cast<int>(std::ceil(config_.dt / kMaxStep - 1e-9)));
+    load(MjcfBuilder{s, {}, {}}.build(config_.dt / substeps_));
+    place(s.base, s.angles);
+    targets_.assign(model_.joints.size(), 0.0);
+    for (size_t j = 0; j < s.angles.size() && j < targets_.size(); ++j) targets_[j] = s.angles[j];
+    force_.assign(model_.links.size(), {});
+    tangential_.assign(model_.links.size(), {});
+    for (size_t l = 0; l < model_.links.size(); ++l) {
+      force_[l].assign(model_.links[l].shapes.size(), 0.0);
+      tangential_[l].assign(model_.links[l].shapes.size(), 0.0);
+    }
+    flags_.assign(model_.links.size(), 0u);
+    torque_.assign(model_.joints.size(), 0.0);
+  }
+
+  ~MujocoWorld() override {
+    if (d_) mj_deleteData(d_);
+    if (m_) mj_deleteModel(m_);
+  }
+
+  void set_targets(const std::vector<double>& t) override { targets_ = t; }
+
+  StepStatus step() override {
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
+    clear_readings();
+    for (int k = 0; k < substeps_; ++k) {
+      apply_servos();
+      mj_step(m_, d_);
+      accumulate_readings(1.0 / substeps_);
+    }
+    solver_s_ += std::chrono::duration<double>(clock::now() - t0).count();
+    time_s_ += config_.dt;
+    return healthy() ? StepStatus::kOk : StepStatus::kNumericalFailure;
+  }
+
+  double time() const override { return time_s_; }
+  double total_mass() const override {
+    double sum = 0.0;
+    for (int b = 1; b < m_->nbody; ++b) sum += m_->body_mass[b];
+    return sum;
+  }
+  std::pair<double, double> joint_range(int joint) const override {
+    return {m_->jnt_range[2 * joint_[joint]], m_->jnt_range[2 * joint_[joint] + 1]};
+  }
+  double collision_seconds() const override { return 0.0; }  // inside mj_step
+  double solver_seconds() const override { return solver_s_; }
+  double joint_angle(int j) const override { return d_->qpos[qpos_[j]]; }
+  double joint_rate(int j) const override { return d_->qvel[dof_[j]]; }
+  double joint_torque(int j) const override { return torque_[j]; }
+
+  Pose link_pose(int link) const override {
+    const mjtNum* p = d_->xpos + 3 * body_[link];
+    const mjtNum* q = d_->xquat + 4 * body_[link];
+    return Pose{Vec3(p[0], p[1], p[2]), Quat(q[0], q[1], q[2], q[3])};
+  }
+  Vec3 link_com(int link) const override {
+    const mjtNum* p = d_->xipos + 3 * body_[link];
+    return Vec3(p[0], p[1], p[2]);
+  }
+  Vec3 link_velocity(int link) const override {
+    mjtNum v[6];
+    mj_objectVelocity(m_, d_, mjOBJ_BODY, body_[link], v, 0);
+    return Vec3(v[3], v[4], v[5]);
+  }
+  double shape_normal_force(int link, int shape) const override { return force_[link][shape]; }
+  double shape_tangential_force(int link, int shape) const override {
+    return tangential_[link][shape];
+  }
+  unsigned link_contacts(int link) const override { return flags_[link]; }
+
+  double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const override {
+    const Vec3 dir = direction.normalized();
+    const mjtNum pnt[3] = {origin.x(), origin.y(), origin.z()};
+    const mjtNum vec[3] = {dir.x(), dir.y(), dir.z()};
+    mjtByte groups[mjNGROUP] = {0};
+    groups[kEnvGroup] = 1;
+    int geom = -1;
+    const double d = mj_ray(m_, d_, pnt, vec, groups, 1, -1, &geom);
+    return d >= 0 && d <= max_range ? d : -1.0;
+  }
+
+ private:
+  // mujoco's own step at most [s]: the standing robot rings at 2.5 ms and up (README)
+  static constexpr double kMaxStep = 0.002;
+
+  void load(const std::string& xml) {
+    mjVFS vfs;
+    mj_defaultVFS(&vfs);
+    const char* name = "amosclimb.xml";
+    mj_makeEmptyFileVFS(&vfs, name, static_cast<int>(xml.size()));
+    std::memcpy(vfs.filedata[mj_findFileVFS(&vfs, name)], xml.data(), xml.size());
+    char error[1000] = "";
+    m_ = mj_loadXML(name, &vfs, error, sizeof error);
+    mj_deleteVFS(&vfs);
+    if (!m_)
+      throw Error(located(model_.source, 0, std::string("mujoco refused the model: ") + error));
+    d_ = mj_makeData(m_);
+    for (const Link& l : model_.links) body_.push_back(mj_name2id(m_, mjOBJ_BODY, l.name.c_str()));
+    for (const Joint& j : model_.joints) {
+      const int id = mj_name2id(m_, mjOBJ_JOINT, j.name.c_str());
+      joint_.push_back(id);
+      line_.push_back(m_->dof_damping[m_->jnt_dofadr[id]]);
+      qpos_.push_back(m_->jnt_qposadr[id]);
+      dof_.push_back(m_->jnt_dofadr[id]);
+    }
+    geom_link_.assign(static_cast<size_t>(m_->ngeom), -1);
+    geom_shape_.assign(static_cast<size_t>(m_->ngeom), -1);
+    for (size_t l = 0; l < model_.links.size(); ++l) {
+      for (size_t g = 0; g < model_.links[l].shapes.size(); ++g) {
+        const std::string n = "g" + std::to_string(l) + "_" + std::to_string(g);
+        const int id = mj_name2id(m_, mjOBJ_GEOM, n.c_str());
+        geom_link_[id] = static_cast<int>(l);
+        geom_shape_[id] = static_cast<int>(g);
+      }
+    }
+    ground_ = mj_name2id(m_, mjOBJ_GEOM, "env0");
+  }
+
+  void place(const Pose& base, const std::vector<double>& angles) {
+    const Pose root = base * model_.link_poses({})[0];
+    for (int i = 0; i < 3; ++i) d_->qpos[i] = root.position[i];
+    d_->qpos[3] = root.rotation.w();
+    d_->qpos[4] = root.rotation.x();
+    d_->qpos[5] = root.rotation.y();
+    d_->qpos[6] = root.rotation.z();
+    for (size_t j = 0; j < angles.size() && j < qpos_.size(); ++j) d_->qpos[qpos_[j]] = angles[j];
+    mj_forward(m_, d_);
+  }
+
+  // the ode servo's soft motor row: torque = b (v - omega) within +-max, b = stall / no-load.
+  // unclamped, b is the joint's damping (mujoco's euler step makes it implicit) and b v the
+  // applied torque; clamped, the motor is a torque source with no damping, as in ode's lcp
+  void apply_servos() {
+    for (size_t j = 0; j < joint_.size(); ++j) {
+      const Joint& jt = model_.joints[j];
+      const int dof = dof_[j];
+      const double angle = d_->qpos[qpos_[j]], omega = d_->qvel[dof];
+      const MotorSetting ms = servo_motor(targets_[j], angle, jt, servo_, m_->opt.timestep);
+      const double b = line_[j];
+      const double drive = b * (ms.velocity - omega);
+      if (std::abs(drive) <= ms.max_torque) {
+        m_->dof_damping[dof] = b;
+        d_->qfrc_applied[dof] = b * ms.velocity;
+      } else {
+        m_->dof_damping[dof] = 0.0;
+        d_->qfrc_applied[dof] = std::copysign(ms.max_torque, drive);
+      }
+    }
+  }
+
+  void clear_readings() {
+    for (auto& f : force_) std::fill(f.begin(), f.end(), 0.0);
+    for (auto& f : tangential_) std::fill(f.begin(), f.end(), 0.0);
+    std::fill(flags_.begin(), flags_.end(), 0u);
+    std::fill(torque_.begin(), torque_.end(), 0.0);
+  }
+
+  // after a substep: the motor torque it applied (with the implicit damping at the new speed),
+  // the joint-limit force, and the contact forces of that substep, averaged over the step
+  void accumulate_readings(double weight) {
+    for (size_t j = 0; j < joint_.size(); ++j) {
+      const int dof = dof_[j];
+      torque_[j] += weight * (d_->qfrc_applied[dof] - m_->dof_damping[dof] * d_->qvel[dof]);
+    }
+    add_limit_forces(weight);
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& c = d_->contact[i];
+      const bool robot1 = geom_link_[c.geom1] >= 0;
+      const int robot = robot1 ? c.geom1 : c.geom2, env = robot1 ? c.geom2 : c.geom1;
+      const int link = geom_link_[robot], shape = geom_shape_[robot];
+      if (link < 0) continue;
+      flags_[link] |= env == ground_ ? kTouchGround : kTouchObstacle;
+      if (model_.links[link].shapes[shape].type != ShapeType::kSphere) continue;
+      mjtNum f[6];
+      mj_contactForce(m_, d_, i, f);
+      force_[link][shape] += weight * std::abs(f[0]);
+      tangential_[link][shape] += weight * std::hypot(f[1], f[2]);
+    }
+  }
+
+  void add_limit_forces(double weight) {
+    const bool sparse = mj_isSparse(m_);
+    for (int i = 0; i < d_->nefc; ++i) {
+      if (d_->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
+      for (size_t j = 0; j < joint_.size(); ++j) {
+        if (d_->efc_id[i] != joint_[j]) continue;
+        const int dof = dof_[j];
+        double jac = 0.0;
+        if (sparse) {
+          for (int k = 0; k < d_->efc_J_rownnz[i]; ++k) {
+            const int a = d_->efc_J_rowadr[i] + k;
+            if (d_->efc_J_colind[a] == dof) jac = d_->efc_J[a];
+          }
+        } else {
+          jac = d_->efc_J[i * m_->nv + dof];
+        }
+        torque_[j] += weight * d_->efc_force[i] * jac;
+      }
+    }
+  }
+
+  bool healthy() const {
+    if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
+        d_->warning[mjWARN_BADQVEL].number > 0)
+      return false;
+    for (int i = 0; i < m_->nv; ++i)
+      if (!std::isfinite(d_->qvel[i]) || std::abs(d_->qvel[i]) > 1000.0) return false;
+    for (int i = 0; i < m_->nq; ++i)
+      if (!std::isfinite(d_->qpos[i]) || std::abs(d_->qpos[i]) > 1e4) return false;
+    return true;
+  }
+
+  const RobotModel& model_;
+  WorldConfig config_;
+  ServoConfig servo_;
+  mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  int substeps_ = 1;
+  int ground_ = -1;
+  std::vector<int> body_, joint_, qpos_, dof_, geom_link_, geom_shape_;
+  std::vector<double> targets_, torque_;
+  std::vector<double> line_;  // each motor's stall / no-load [N m s/rad]
+  std::vector<std::vector<double>> force_, tangential_;
+  std::vector<unsigned> flags_;
+  double time_s_ = 0.0, solver_s_ = 0.0;
+};
+
+std::unique_ptr<WorldEngine> make_mujoco_world(const EngineSetup& setup) {
+  return std::make_unique<MujocoWorld>(setup);
+}
+
+}  // namespace amosclimb

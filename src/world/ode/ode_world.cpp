@@ -1,0 +1,431 @@
+// the ode door: bodies, geoms, hinges with servos, contacts and rays for one trial.
+#include <ode/ode.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <mutex>
+
+#include "../engine.hpp"
+#include "amosclimb/core/error.hpp"
+#include "amosclimb/world/servo.hpp"
+
+namespace amosclimb {
+namespace {
+
+constexpr int kMaxFeedback = 512;  // foot contact points with force feedback per step
+
+// ode's own errors and failed internal checks would abort(): end with one line instead
+[[noreturn]] void ode_failure(int, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  std::fprintf(stderr, "amosclimb: error: ode gave up (%s): the simulation became invalid\n", text);
+  std::fflush(nullptr);
+  std::_Exit(3);
+}
+
+void init_ode_once() {
+  static std::once_flag flag;
+  std::call_once(flag, [] {
+    dInitODE2(0);
+    dSetErrorHandler(&ode_failure);
+    dSetDebugHandler(&ode_failure);
+  });
+}
+
+Vec3 to_vec(const dReal* v) {
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Quat body_quat(dBodyID b) {
+  const dReal* q = dBodyGetQuaternion(b);
+  return Quat(q[0], q[1], q[2], q[3]);
+}
+
+// who a geom belongs to, stored as ode geom data
+struct GeomTag {
+  int link = -1;
+  int obstacle = -1;  // -1 for the ground plane when link is -1 too
+  int shape = -1;
+  bool ground = false;
+};
+
+struct FootFeedback {
+  int link = -1;
+  int shape = -1;
+  bool foot_is_body1 = true;
+  Vec3 normal = Vec3::Zero();
+};
+
+class OdeWorld final : public WorldEngine {
+ public:
+  const RobotModel& model;
+  WorldConfig config;
+  ServoConfig servo;
+  std::vector<BoxObstacle> obstacles;
+  dWorldID world = nullptr;
+  dSpaceID robot_space = nullptr;
+  dSpaceID env_space = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dGeomID ray = nullptr;
+  std::vector<dBodyID> bodies;
+  std::vector<Vec3> com_offsets;  // link com in the link frame
+  std::vector<dJointID> hinges;
+  std::vector<dJointFeedback> hinge_feedback;
+  std::vector<Vec3> hinge_lever;     // anchor minus child com, before the step
+  std::vector<Vec3> hinge_axis;      // world axis before the step
+  std::vector<double> hinge_torque;  // measured axial torque of the last step
+  std::vector<dGeomID> robot_geoms;
+  std::vector<GeomTag> robot_tags;
+  std::vector<dGeomID> env_geoms;
+  std::vector<GeomTag> env_tags;
+  std::vector<double> targets;
+  std::vector<dJointFeedback> foot_feedback;
+  std::vector<FootFeedback> foot_records;
+  std::vector<std::vector<double>> shape_force;       // [link][shape]
+  std::vector<std::vector<double>> shape_tangential;  // [link][shape]
+  std::vector<unsigned> contact_flags;
+  double time_s = 0.0;
+
+  explicit OdeWorld(const EngineSetup& s) : model(s.model), config(s.config), servo(s.servo) {
+    init_ode_once();
+    obstacles = s.obstacles;
+    create_world();
+    create_environment();
+    create_bodies();
+    create_joints();
+    place_robot(s.base, s.angles);
+    targets.assign(model.joints.size(), 0.0);
+    for (size_t j = 0; j < s.angles.size() && j < model.joints.size(); ++j)
+      targets[j] = s.angles[j];
+  }
+
+  ~OdeWorld() override {
+    for (auto g : robot_geoms) dGeomDestroy(g);
+    for (auto g : env_geoms) dGeomDestroy(g);
+    if (ray) dGeomDestroy(ray);
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (robot_space) dSpaceDestroy(robot_space);
+    if (env_space) dSpaceDestroy(env_space);
+    if (world) dWorldDestroy(world);
+  }
+
+  void create_world() {
+    world = dWorldCreate();
+    dWorldSetGravity(world, config.gravity.x(), config.gravity.y(), config.gravity.z());
+    dWorldSetERP(world, config.erp);
+    dWorldSetCFM(world, config.cfm);
+    dWorldSetContactMaxCorrectingVel(world, 1.0);
+    dWorldSetContactSurfaceLayer(world, 0.0005);
+    dWorldSetAutoDisableFlag(world, 0);
+    robot_space = dSimpleSpaceCreate(nullptr);
+    env_space = dSimpleSpaceCreate(nullptr);
+    dSpaceSetCleanup(robot_space, 0);
+    dSpaceSetCleanup(env_space, 0);
+    contact_group = dJointGroupCreate(0);
+    ray = dCreateRay(nullptr, 1.0);
+    foot_feedback.resize(kMaxFeedback);
+    foot_records.resize(kMaxFeedback);
+  }
+
+  void create_environment() {
+    env_tags.reserve(obstacles.size() + 1);
+    env_geoms.push_back(dCreatePlane(env_space, 0, 0, 1, 0));
+    env_tags.push_back(GeomTag{-1, -1, -1, true});
+    for (size_t i = 0; i < obstacles.size(); ++i) {
+      const auto& o = obstacles[i];
+      dGeomID g = dCreateBox(env_space, o.size.x(), o.size.y(), o.size.z());
+      dGeomSetPosition(g, o.center.x(), o.center.y(), o.center.z());
+      dMatrix3 r;
+      dRFromAxisAndAngle(r, 0, 0, 1, o.yaw);
+      dGeomSetRotation(g, r);
+      env_geoms.push_back(g);
+      env_tags.push_back(GeomTag{-1, static_cast<int>(i), -1, false});
+    }
+    for (size_t i = 0; i < env_geoms.size(); ++i) dGeomSetData(env_geoms[i], &env_tags[i]);
+  }
+
+  dGeomID make_geom(const Shape& s) {
+    switch (s.type) {
+      case ShapeType::kBox:
+        return dCreateBox(robot_space, s.size.x(), s.size.y(), s.size.z());
+      case ShapeType::kCapsule:
+        return dCreateCapsule(robot_space, s.radius, s.length);
+      case ShapeType::kSphere:
+        return dCreateSphere(robot_space, s.radius);
+    }
+    return nullptr;
+  }
+
+  void set_body_pose(int link, const Pose& frame) {
+    const Vec3 p = frame.apply(com_offsets[link]);
+    dBodySetPosition(bodies[link], p.x(), p.y(), p.z());
+    const Quat& q = frame.rotation;
+    const dReal dq[4] = {q.w(), q.x(), q.y(), q.z()};
+    dBodySetQuaternion(bodies[link], dq);
+    dBodySetLinearVel(bodies[link], 0, 0, 0);
+    dBodySetAngularVel(bodies[link], 0, 0, 0);
+  }
+
+  void create_bodies() {
+    const auto zero = model.link_poses({});
+    size_t total_shapes = 0;
+    for (const auto& l : model.links) total_shapes += l.shapes.size();
+    robot_tags.reserve(total_shapes);
+    shape_force.resize(model.links.size());
+    shape_tangential.resize(model.links.size());
+    contact_flags.assign(model.links.size(), 0u);
+    for (size_t i = 0; i < model.links.size(); ++i) {
+      const Link& l = model.links[i];
+      dBodyID b = dBodyCreate(world);
+      dMass m;
+      const double k = config.mass_scale;
+      const Mat3 in = k * l.inertia;
+      dMassSetParameters(&m, k * l.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2),
+                         in(1, 2));
+      dBodySetMass(b, &m);
+      bodies.push_back(b);
+      com_offsets.push_back(l.com);
+      set_body_pose(static_cast<int>(i), zero[i]);
+      shape_force[i].assign(l.shapes.size(), 0.0);
+      shape_tangential[i].assign(l.shapes.size(), 0.0);
+      for (size_t k = 0; k < l.shapes.size(); ++k)
+        add_shape(static_cast<int>(i), static_cast<int>(k));
+    }
+  }
+
+  void add_shape(int link, int shape) {
+    const Shape& s = model.links[link].shapes[shape];
+    dGeomID g = make_geom(s);
+    dGeomSetBody(g, bodies[link]);
+    const Vec3 off = s.origin.position - com_offsets[link];
+    dGeomSetOffsetPosition(g, off.x(), off.y(), off.z());
+    const dReal q[4] = {s.origin.rotation.w(), s.origin.rotation.x(), s.origin.rotation.y(),
+                        s.origin.rotation.z()};
+    dGeomSetOffsetQuaternion(g, q);
+    robot_geoms.push_back(g);
+    robot_tags.push_back(GeomTag{link, -1, shape, false});
+    dGeomSetData(g, &robot_tags.back());
+  }
+
+  // hinges are made in the zero pose so that ode's angle zero is the urdf's zero
+  void create_joints() {
+    const auto zero = model.link_poses({});
+    hinge_feedback.resize(model.joints.size());
+    hinge_lever.assign(model.joints.size(), Vec3::Zero());
+    hinge_axis.assign(model.joints.size(), Vec3::UnitZ());
+    hinge_torque.assign(model.joints.size(), 0.0);
+    for (size_t j = 0; j < model.joints.size(); ++j) {
+      const Joint& jt = model.joints[j];
+      dJointID h = dJointCreateHinge(world, nullptr);
+      dJointAttach(h, bodies[jt.parent_link], bodies[jt.child_link]);
+      const Pose& f = zero[jt.child_link];
+      // ode measures body1 relative to body2: the negated axis makes its angle the urdf's
+      const Vec3 axis = -(f.rotation * jt.axis);
+      dJointSetHingeAnchor(h, f.position.x(), f.position.y(), f.position.z());
+      dJointSetHingeAxis(h, axis.x(), axis.y(), axis.z());
+      dJointSetHingeParam(h, dParamLoStop, jt.lower);
+      dJointSetHingeParam(h, dParamHiStop, jt.upper);
+      dJointSetHingeParam(h, dParamFMax, stall_torque(jt, servo));
+      dJointSetHingeParam(h, dParamVel, 0.0);
+      dJointSetFeedback(h, &hinge_feedback[j]);
+      hinges.push_back(h);
+    }
+  }
+
+  void place_robot(const Pose& base, const std::vector<double>& angles) {
+    const auto poses = model.link_poses(angles);
+    for (size_t i = 0; i < bodies.size(); ++i) set_body_pose(static_cast<int>(i), base * poses[i]);
+  }
+
+  static void near_callback(void* data, dGeomID a, dGeomID b) {
+    static_cast<OdeWorld*>(data)->collide(a, b);
+  }
+
+  void collide(dGeomID a, dGeomID b) {
+    const auto* ta = static_cast<const GeomTag*>(dGeomGetData(a));
+    const auto* tb = static_cast<const GeomTag*>(dGeomGetData(b));
+    const GeomTag* robot = ta->link >= 0 ? ta : tb;
+    const GeomTag* env = ta->link >= 0 ? tb : ta;
+    const bool robot_is_1 = ta->link >= 0;
+    dContactGeom points[8];
+    const int n =
+        dCollide(a, b, std::min(config.contact.max_points, 8), points, sizeof(dContactGeom));
+    if (n == 0) return;
+    contact_flags[robot->link] |= env->ground ? kTouchGround : kTouchObstacle;
+    // feet are rubber spheres; every other robot shape is a smooth shell
+    const bool foot = model.links[robot->link].shapes[robot->shape].type == ShapeType::kSphere;
+    const double surface =
+        env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
+    const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
+    const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
+    const bool senses = foot;
+    for (int i = 0; i < n; ++i) {
+      dContact contact{};
+      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      contact.surface.mu = mu;
+      contact.surface.soft_erp = dt * k / (dt * k + c);
+      contact.surface.soft_cfm = 1.0 / (dt * k + c);
+      contact.geom = points[i];
+      dJointID cj = dJointCreateContact(world, contact_group, &contact);
+      dJointAttach(cj, dGeomGetBody(a), dGeomGetBody(b));
+      if (senses) record_feedback(cj, *robot, robot_is_1, to_vec(points[i].normal));
+    }
+  }
+
+  void record_feedback(dJointID cj, const GeomTag& robot, bool robot_is_1, const Vec3& normal) {
+    if (feedback_count >= kMaxFeedback) return;
+    dJointSetFeedback(cj, &foot_feedback[feedback_count]);
+    foot_records[feedback_count] = FootFeedback{robot.link, robot.shape, robot_is_1, normal};
+    ++feedback_count;
+  }
+
+  void apply_servos() {
+    for (size_t j = 0; j < hinges.size(); ++j) {
+      const double angle = dJointGetHingeAngle(hinges[j]);
+      const MotorSetting m = servo_motor(targets[j], angle, model.joints[j], servo, config.dt);
+      dJointSetHingeParam(hinges[j], dParamVel, m.velocity);
+      dJointSetHingeParam(hinges[j], dParamFMax, m.max_torque);
+      // the ideal motor keeps the world's (rigid) cfm
+      if (m.cfm > 0) dJointSetHingeParam(hinges[j], dParamCFM, m.cfm);
+    }
+  }
+
+  // the feedback forces act on the pre-step geometry: keep it for the torque readout
+  void remember_geometry() {
+    for (size_t j = 0; j < hinges.size(); ++j) {
+      dVector3 anchor, axis;
+      dJointGetHingeAnchor2(hinges[j], anchor);
+      dJointGetHingeAxis(hinges[j], axis);
+      hinge_lever[j] = to_vec(anchor) - to_vec(dBodyGetPosition(dJointGetBody(hinges[j], 1)));
+      hinge_axis[j] = to_vec(axis);
+    }
+  }
+
+  void read_joint_torques() {
+    for (size_t j = 0; j < hinges.size(); ++j) {
+      const dJointFeedback& fb = hinge_feedback[j];
+      const Vec3 torque = to_vec(fb.t2) - hinge_lever[j].cross(to_vec(fb.f2));
+      hinge_torque[j] = -torque.dot(hinge_axis[j]);
+    }
+  }
+
+  void read_foot_forces() {
+    for (auto& forces : shape_force) std::fill(forces.begin(), forces.end(), 0.0);
+    for (auto& forces : shape_tangential) std::fill(forces.begin(), forces.end(), 0.0);
+    for (int i = 0; i < feedback_count; ++i) {
+      const auto& r = foot_records[i];
+      const dJointFeedback& fb = foot_feedback[i];
+      const Vec3 f = r.foot_is_body1 ? to_vec(fb.f1) : to_vec(fb.f2);
+      const double normal = f.dot(r.normal);
+      shape_force[r.link][r.shape] += std::abs(normal);
+      shape_tangential[r.link][r.shape] += (f - normal * r.normal).norm();
+    }
+  }
+
+  bool finite_state() const {
+    for (dBodyID b : bodies) {
+      const Vec3 p = to_vec(dBodyGetPosition(b));
+      const Vec3 v = to_vec(dBodyGetLinearVel(b));
+      const Vec3 w = to_vec(dBodyGetAngularVel(b));
+      if (!p.allFinite() || !v.allFinite() || !w.allFinite()) return false;
+      if (v.norm() > 100.0 || w.norm() > 1000.0 || p.norm() > 1e4) return false;
+    }
+    return true;
+  }
+
+  void set_targets(const std::vector<double>& t) override { targets = t; }
+
+  StepStatus step() override {
+    using clock = std::chrono::steady_clock;
+    feedback_count = 0;
+    std::fill(contact_flags.begin(), contact_flags.end(), 0u);
+    const auto t0 = clock::now();
+    dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
+                   this, &OdeWorld::near_callback);
+    const auto t1 = clock::now();
+    apply_servos();
+    remember_geometry();
+    if (config.step == StepMethod::kQuickStep) {
+      dWorldSetQuickStepNumIterations(world, config.quickstep_iterations);
+      dWorldQuickStep(world, config.dt);
+    } else {
+      dWorldStep(world, config.dt);
+    }
+    const auto t2 = clock::now();
+    collision_s += std::chrono::duration<double>(t1 - t0).count();
+    solver_s += std::chrono::duration<double>(t2 - t1).count();
+    read_foot_forces();
+    read_joint_torques();
+    dJointGroupEmpty(contact_group);
+    time_s += config.dt;
+    return finite_state() ? StepStatus::kOk : StepStatus::kNumericalFailure;
+  }
+
+  double time() const override { return time_s; }
+  double total_mass() const override {
+    double sum = 0.0;
+    for (dBodyID b : bodies) {
+      dMass m;
+      dBodyGetMass(b, &m);
+      sum += m.mass;
+    }
+    return sum;
+  }
+  std::pair<double, double> joint_range(int joint) const override {
+    return {dJointGetHingeParam(hinges[joint], dParamLoStop),
+            dJointGetHingeParam(hinges[joint], dParamHiStop)};
+  }
+  double collision_seconds() const override { return collision_s; }
+  double solver_seconds() const override { return solver_s; }
+  double joint_angle(int joint) const override { return dJointGetHingeAngle(hinges[joint]); }
+  double joint_rate(int joint) const override { return dJointGetHingeAngleRate(hinges[joint]); }
+  double joint_torque(int joint) const override { return hinge_torque[joint]; }
+
+  Pose link_pose(int link) const override {
+    const dBodyID b = bodies[link];
+    Pose p;
+    p.rotation = body_quat(b);
+    p.position = to_vec(dBodyGetPosition(b)) - p.rotation * com_offsets[link];
+    return p;
+  }
+  Vec3 link_com(int link) const override { return to_vec(dBodyGetPosition(bodies[link])); }
+  Vec3 link_velocity(int link) const override { return to_vec(dBodyGetLinearVel(bodies[link])); }
+  double shape_normal_force(int link, int shape) const override { return shape_force[link][shape]; }
+  double shape_tangential_force(int link, int shape) const override {
+    return shape_tangential[link][shape];
+  }
+  unsigned link_contacts(int link) const override { return contact_flags[link]; }
+
+  double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const override {
+    const Vec3 d = direction.normalized();
+    dGeomRaySet(ray, origin.x(), origin.y(), origin.z(), d.x(), d.y(), d.z());
+    dGeomRaySetLength(ray, max_range);
+    double best = -1.0;
+    for (dGeomID g : env_geoms) {
+      dContactGeom hit;
+      if (dCollide(ray, g, 1, &hit, sizeof(dContactGeom)) > 0) {
+        if (best < 0 || hit.depth < best) best = hit.depth;
+      }
+    }
+    return best;
+  }
+
+  int feedback_count = 0;
+  double collision_s = 0.0, solver_s = 0.0;
+};
+
+}  // namespace
+
+std::unique_ptr<WorldEngine> make_ode_world(const EngineSetup& setup) {
+  return std::make_unique<OdeWorld>(setup);
+}
+
+void seed_ode_solver(std::uint64_t seed) {
+  dRandSetSeed(static_cast<unsigned long>(seed & 0xffffffffUL));
+}
+
+}  // namespace amosclimb

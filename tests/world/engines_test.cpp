@@ -1,0 +1,174 @@
+// the same robot in both engines: mass, limits, standing forces, sensors, a servo step, replay.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "amosclimb/experiment/scenario.hpp"
+#include "amosclimb/experiment/trial.hpp"
+#include "amosclimb/sensors/sensor_suite.hpp"
+#include "scenes.hpp"
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+WorldConfig on(Engine e) {
+  WorldConfig c;
+  c.engine = e;
+  return c;
+}
+
+class BothEngines : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!engine_available(Engine::kMujoco)) GTEST_SKIP() << "this build has no mujoco";
+  }
+};
+
+TEST_F(BothEngines, HoldTheSameMassAndJointLimits) {
+  const RobotModel& m = test::amos2();
+  const auto ode = test::standing_world({}, on(Engine::kOde));
+  const auto mj = test::standing_world({}, on(Engine::kMujoco));
+  EXPECT_NEAR(ode->engine_mass(), m.total_mass(), 1e-9);
+  EXPECT_NEAR(mj->engine_mass(), m.total_mass(), 1e-9);
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const auto a = ode->engine_joint_range(static_cast<int>(j));
+    const auto b = mj->engine_joint_range(static_cast<int>(j));
+    EXPECT_DOUBLE_EQ(a.first, m.joints[j].lower);
+    EXPECT_DOUBLE_EQ(a.second, m.joints[j].upper);
+    EXPECT_DOUBLE_EQ(b.first, m.joints[j].lower) << m.joints[j].name;
+    EXPECT_DOUBLE_EQ(b.second, m.joints[j].upper) << m.joints[j].name;
+  }
+}
+
+// each foot's normal force, averaged over the last half second of a 2 s stand
+std::vector<double> standing_foot_forces(Engine e) {
+  const RobotModel& m = test::amos2();
+  const auto w = test::standing_world({}, on(e));
+  test::settle(*w, 1.5);
+  std::vector<double> f(kLegs, 0.0);
+  const int n = static_cast<int>(std::lround(0.5 / w->config().dt));
+  for (int i = 0; i < n; ++i) {
+    w->step();
+    for (int leg = 0; leg < kLegs; ++leg) {
+      const std::string tibia = std::string(leg_name(leg)) + "_tibia";
+      f[leg] += w->shape_normal_force(m.link_index(tibia), tibia + "_foot") / n;
+    }
+  }
+  return f;
+}
+
+TEST_F(BothEngines, CarryTheRobotOnTheSameFootForces) {
+  const auto ode = standing_foot_forces(Engine::kOde);
+  const auto mj = standing_foot_forces(Engine::kMujoco);
+  double sum_ode = 0.0, sum_mj = 0.0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    sum_ode += ode[leg];
+    sum_mj += mj[leg];
+    RecordProperty(std::string("foot_") + leg_name(leg),
+                   std::to_string(ode[leg]) + " / " + std::to_string(mj[leg]));
+  }
+  const double weight = test::amos2().total_mass() * 9.81;
+  EXPECT_NEAR(sum_ode, weight, 0.02 * weight);
+  EXPECT_NEAR(sum_mj, weight, 0.02 * weight);
+  // six feet share the weight as the servo and contact compliances decide; mujoco's contact
+  // stiffness is per unit of effective mass, ode's per metre, so the split differs: measured
+  // 8-11 % per foot (README "Two engines"), not the 2 % the weight itself agrees to
+  for (int leg = 0; leg < kLegs; ++leg)
+    EXPECT_NEAR(mj[leg], ode[leg], 0.12 * ode[leg]) << leg_name(leg);
+  // both carry more on the middle legs than on the front ones
+  EXPECT_GT(ode[1], ode[0]);
+  EXPECT_GT(mj[1], mj[0]);
+}
+
+// the ultrasonic sensors facing a wall at 0.20 m, and one foot lifted off the ground
+TEST_F(BothEngines, ReadTheSameSensors) {
+  const RobotModel& m = test::amos2();
+  const Pose nose = m.link_poses(test::stance_angles(m))[m.link_index("trunk_front")];
+  std::vector<SensorFrame> frames;
+  for (Engine e : {Engine::kOde, Engine::kMujoco}) {
+    BoxObstacle wall;
+    wall.size = Vec3(0.1, 2.0, 0.5);
+    const double front = nose.position.x() + 0.12;  // the front segment's nose
+    wall.center = Vec3(front + 0.20 + 0.05, 0, 0.25);
+    const auto w = test::standing_world({wall}, on(e));
+    test::settle(*w, 1.0);
+    auto targets = test::stance_angles(m);
+    targets[m.joint_index("R1_CTr")] += 0.5;  // lift the right front foot
+    w->set_targets(targets);
+    test::settle(*w, 0.5);
+    SensorSuite sensors(m, SensorsConfig{}, 1);
+    frames.push_back(sensors.read(*w));
+  }
+  for (int s = 0; s < 2; ++s) EXPECT_NEAR(frames[1].us[s], frames[0].us[s], 0.02) << s;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    EXPECT_EQ(frames[1].fc[leg], frames[0].fc[leg]) << leg_name(leg);
+    EXPECT_NEAR(frames[1].foot_force[leg], frames[0].foot_force[leg],
+                0.05 * frames[0].foot_force[leg] + 0.1)
+        << leg_name(leg);
+    EXPECT_NEAR(frames[1].ir[leg], frames[0].ir[leg], 0.05) << leg_name(leg);
+  }
+  EXPECT_GT(frames[0].fc[0], 0.0);  // the lifted foot (R1) reads no contact
+  EXPECT_LT(frames[0].fc[1], 0.0);
+  EXPECT_GT(frames[0].us[0], 0.0);  // the wall is in range
+}
+
+struct StepResponse {
+  double rise_s = -1;      // 10 % to 90 % of a 30 deg step [s]
+  double final_error = 0;  // after 0.5 s [rad]
+};
+
+StepResponse step_response(Engine e) {
+  const RobotModel& m = test::amos2();
+  WorldConfig c = on(e);
+  c.gravity = Vec3::Zero();
+  const auto angles = test::stance_angles(m);
+  World w(m, c, ServoConfig{}, {}, Pose{Vec3(0, 0, 1.0), Quat::Identity()}, angles);
+  const int j = m.joint_index("R1_TC");
+  auto targets = angles;
+  const double start = w.joint_angle(j), step = 30.0 * M_PI / 180.0;
+  targets[j] = start + step;
+  w.set_targets(targets);
+  StepResponse r;
+  double t10 = -1;
+  while (w.time() < 0.5) {
+    w.step();
+    const double x = (w.joint_angle(j) - start) / step;
+    if (t10 < 0 && x >= 0.1) t10 = w.time();
+    if (r.rise_s < 0 && x >= 0.9) r.rise_s = w.time() - t10;
+  }
+  r.final_error = std::abs(start + step - w.joint_angle(j));
+  return r;
+}
+
+TEST_F(BothEngines, AgreeOnAThirtyDegreeServoStep) {
+  const StepResponse ode = step_response(Engine::kOde), mj = step_response(Engine::kMujoco);
+  RecordProperty("rise_ode_s", std::to_string(ode.rise_s));
+  RecordProperty("rise_mujoco_s", std::to_string(mj.rise_s));
+  ASSERT_GT(ode.rise_s, 0);
+  EXPECT_NEAR(mj.rise_s, ode.rise_s, 0.1 * ode.rise_s);
+  // the final error is a few thousandths of a radian: within 10 % of the step's own scale
+  EXPECT_NEAR(mj.final_error, ode.final_error, std::max(0.1 * ode.final_error, 1e-3));
+}
+
+Scenario mujoco_scenario(const std::string& file) {
+  return load_scenario(test::source_path("scenarios/" + file), {"world.engine=mujoco"});
+}
+
+TEST_F(BothEngines, MujocoClimbsNineCentimetres) {
+  const Scenario s = mujoco_scenario("step_09cm.yaml");
+  const TrialResult r = run_trial(test::amos2(), s, 11);
+  EXPECT_EQ(r.outcome, Outcome::kClimbed) << r.reason;
+}
+
+TEST_F(BothEngines, MujocoReplayIsBitExact) {
+  Scenario s = mujoco_scenario("step_09cm.yaml");
+  s.duration = 5.0;
+  const TrialResult a = run_trial(test::amos2(), s, 42), b = run_trial(test::amos2(), s, 42);
+  ASSERT_EQ(a.final_pose.size(), b.final_pose.size());
+  for (size_t i = 0; i < a.final_pose.size(); ++i) EXPECT_EQ(a.final_pose[i], b.final_pose[i]);
+}
+
+}  // namespace
+}  // namespace amosclimb
