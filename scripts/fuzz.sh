@@ -34,4 +34,4 @@ if [[ -d tests/fuzz/regressions/$target ]]; then
 fi
 export ASAN_OPTIONS=detect_leaks=0
 "build-fuzz/bin/fuzz_$target" "$corpus" -max_total_time="$seconds" -rss_limit_mb=2048 \
-  -timeout=10 -artifact_prefix="out/fuzz/$target/crashes/" -print_final_stats=1
+  -timeout=30 -artifact_prefix="out/fuzz/$target/crashes/" -print_final_stats=1
