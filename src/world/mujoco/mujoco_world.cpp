@@ -187,6 +187,10 @@ class MujocoWorld final : public WorldEngine {
     }
     flags_.assign(model_.links.size(), 0u);
     torque_.assign(model_.joints.size(), 0.0);
+    command_.assign(model_.joints.size(), 0.0);
+    bound_.assign(model_.joints.size(), 0.0);
+    mode_.assign(model_.joints.size(), 0);
+    switches_.assign(model_.joints.size(), 0);
   }
 
   ~MujocoWorld() override {
@@ -201,8 +205,7 @@ class MujocoWorld final : public WorldEngine {
     const auto t0 = clock::now();
     clear_readings();
     for (int k = 0; k < substeps_; ++k) {
-      apply_servos();
-      mj_step(m_, d_);
+      servo_substep();
       accumulate_readings(1.0 / substeps_);
     }
     solver_s_ += std::chrono::duration<double>(clock::now() - t0).count();
@@ -272,6 +275,9 @@ class MujocoWorld final : public WorldEngine {
     if (!m_)
       throw Error(located(model_.source, 0, std::string("mujoco refused the model: ") + error));
     d_ = mj_makeData(m_);
+    saved_qpos_.resize(static_cast<size_t>(m_->nq));
+    saved_qvel_.resize(static_cast<size_t>(m_->nv));
+    saved_warm_.resize(static_cast<size_t>(m_->nv));
     for (const Link& l : model_.links) body_.push_back(mj_name2id(m_, mjOBJ_BODY, l.name.c_str()));
     for (const Joint& j : model_.joints) {
       const int id = mj_name2id(m_, mjOBJ_JOINT, j.name.c_str());
@@ -304,25 +310,74 @@ class MujocoWorld final : public WorldEngine {
     mj_forward(m_, d_);
   }
 
-  // the ode servo's soft motor row: torque = b (v - omega) within +-max, b = stall / no-load.
-  // unclamped, b is the joint's damping (mujoco's euler step makes it implicit) and b v the
-  // applied torque; clamped, the motor is a torque source with no damping, as in ode's lcp
-  void apply_servos() {
-    for (size_t j = 0; j < joint_.size(); ++j) {
-      const Joint& jt = model_.joints[j];
-      const int dof = dof_[j];
-      const double angle = d_->qpos[qpos_[j]], omega = d_->qvel[dof];
-      const MotorSetting ms = servo_motor(targets_[j], angle, jt, servo_, m_->opt.timestep);
-      const double b = line_[j];
-      const double drive = b * (ms.velocity - omega);
-      if (std::abs(drive) <= ms.max_torque) {
-        m_->dof_damping[dof] = b;
-        d_->qfrc_applied[dof] = b * ms.velocity;
-      } else {
-        m_->dof_damping[dof] = 0.0;
-        d_->qfrc_applied[dof] = std::copysign(ms.max_torque, drive);
-      }
+  // the ode servo's soft motor row, torque = b (v - omega_next) within +-max (b = stall /
+  // no-load), solved as ode's lcp solves it: each motor is either on its line (b as the joint's
+  // damping, which mujoco's euler step makes implicit, and b v applied) or at its bound (a
+  // torque source); a substep whose outcome contradicts a motor's mode is redone with it switched
+  void servo_substep() {
+    plan_servos();
+    save_state();
+    for (int pass = 0;; ++pass) {
+      for (size_t j = 0; j < joint_.size(); ++j) apply_mode(j);
+      mj_step(m_, d_);
+      if (pass == kMaxPasses || !switch_contradicted_modes()) break;
+      restore_state();
     }
+  }
+
+  static constexpr int kMaxPasses = 6;
+
+  void plan_servos() {
+    for (size_t j = 0; j < joint_.size(); ++j) {
+      const double angle = d_->qpos[qpos_[j]], omega = d_->qvel[dof_[j]];
+      const MotorSetting ms =
+          servo_motor(targets_[j], angle, model_.joints[j], servo_, m_->opt.timestep);
+      command_[j] = ms.velocity;
+      bound_[j] = ms.max_torque;
+      const double drive = line_[j] * (ms.velocity - omega);
+      mode_[j] = std::abs(drive) <= bound_[j] ? 0 : (drive > 0 ? 1 : -1);
+      switches_[j] = 0;
+    }
+  }
+
+  void apply_mode(size_t j) {
+    const int dof = dof_[j];
+    m_->dof_damping[dof] = mode_[j] == 0 ? line_[j] : 0.0;
+    d_->qfrc_applied[dof] = mode_[j] == 0 ? line_[j] * command_[j] : mode_[j] * bound_[j];
+  }
+
+  // after a pass, a motor whose outcome contradicts its mode switches: on its line but past
+  // its bound -> at the bound in that direction; at its bound where the line asks for less ->
+  // on the line. each motor switches at most twice a substep, so the passes end
+  bool switch_contradicted_modes() {
+    bool changed = false;
+    for (size_t j = 0; j < joint_.size(); ++j) {
+      if (switches_[j] >= 2) continue;
+      const double on_line = line_[j] * (command_[j] - d_->qvel[dof_[j]]);
+      const bool within = std::abs(on_line) <= bound_[j] * (1 + 1e-9);
+      int wanted = mode_[j];
+      if (mode_[j] == 0 && !within) wanted = on_line > 0 ? 1 : -1;
+      if (mode_[j] != 0 && on_line * mode_[j] < bound_[j]) wanted = 0;
+      if (wanted == mode_[j]) continue;
+      mode_[j] = wanted;
+      ++switches_[j];
+      changed = true;
+    }
+    return changed;
+  }
+
+  void save_state() {
+    saved_time_ = d_->time;
+    std::copy(d_->qpos, d_->qpos + m_->nq, saved_qpos_.begin());
+    std::copy(d_->qvel, d_->qvel + m_->nv, saved_qvel_.begin());
+    std::copy(d_->qacc_warmstart, d_->qacc_warmstart + m_->nv, saved_warm_.begin());
+  }
+
+  void restore_state() {
+    d_->time = saved_time_;
+    std::copy(saved_qpos_.begin(), saved_qpos_.end(), d_->qpos);
+    std::copy(saved_qvel_.begin(), saved_qvel_.end(), d_->qvel);
+    std::copy(saved_warm_.begin(), saved_warm_.end(), d_->qacc_warmstart);
   }
 
   void clear_readings() {
@@ -332,14 +387,15 @@ class MujocoWorld final : public WorldEngine {
     std::fill(torque_.begin(), torque_.end(), 0.0);
   }
 
-  // after a substep: the motor torque it applied (with the implicit damping at the new speed),
-  // the joint-limit force, and the contact forces of that substep, averaged over the step
+  // after a substep: the joint torques of the last substep (motor, with the implicit damping at
+  // the new speed, plus the joint-limit force), consistent with the joint rates read after it;
+  // the contact forces averaged over the step
   void accumulate_readings(double weight) {
     for (size_t j = 0; j < joint_.size(); ++j) {
       const int dof = dof_[j];
-      torque_[j] += weight * (d_->qfrc_applied[dof] - m_->dof_damping[dof] * d_->qvel[dof]);
+      torque_[j] = d_->qfrc_applied[dof] - m_->dof_damping[dof] * d_->qvel[dof];
     }
-    add_limit_forces(weight);
+    add_limit_forces();
     for (int i = 0; i < d_->ncon; ++i) {
       const mjContact& c = d_->contact[i];
       const bool robot1 = geom_link_[c.geom1] >= 0;
@@ -355,7 +411,7 @@ class MujocoWorld final : public WorldEngine {
     }
   }
 
-  void add_limit_forces(double weight) {
+  void add_limit_forces() {
     const bool sparse = mj_isSparse(m_);
     for (int i = 0; i < d_->nefc; ++i) {
       if (d_->efc_type[i] != mjCNSTR_LIMIT_JOINT) continue;
@@ -371,7 +427,7 @@ class MujocoWorld final : public WorldEngine {
         } else {
           jac = d_->efc_J[i * m_->nv + dof];
         }
-        torque_[j] += weight * d_->efc_force[i] * jac;
+        torque_[j] += d_->efc_force[i] * jac;
       }
     }
   }
@@ -396,7 +452,12 @@ class MujocoWorld final : public WorldEngine {
   int ground_ = -1;
   std::vector<int> body_, joint_, qpos_, dof_, geom_link_, geom_shape_;
   std::vector<double> targets_, torque_;
-  std::vector<double> line_;  // each motor's stall / no-load [N m s/rad]
+  std::vector<double> line_;             // each motor's stall / no-load [N m s/rad]
+  std::vector<double> command_, bound_;  // this substep's velocity [rad/s] and torque bound [N m]
+  std::vector<int> mode_;                // 0 on the line, +-1 at the bound
+  std::vector<int> switches_;            // mode changes of each motor in this substep
+  std::vector<double> saved_qpos_, saved_qvel_, saved_warm_;
+  double saved_time_ = 0.0;
   std::vector<std::vector<double>> force_, tangential_;
   std::vector<unsigned> flags_;
   double time_s_ = 0.0, solver_s_ = 0.0;
