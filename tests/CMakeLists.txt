@@ -36,6 +36,13 @@ add_test(NAME ci_sweep_regression
   WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 set_tests_properties(ci_sweep_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
 
+# and a small sweep in the second engine (skipped where the build has no mujoco)
+add_test(NAME ci_sweep_regression_mujoco
+  COMMAND sh -c "'$<TARGET_FILE:amosclimb>' --version | grep -q mujoco || exit 77; rm -rf ci_sweep_mujoco && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep_mujoco.yaml' --out ci_sweep_mujoco --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep_mujoco/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/ci_sweep_mujoco.yaml'"
+  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+set_tests_properties(ci_sweep_regression_mujoco PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
+                     SKIP_RETURN_CODE 77)
+
 # the install is relocatable: no build or source path compiled in (tests/install/install_test.sh)
 add_test(NAME install_relocatable
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}

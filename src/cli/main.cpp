@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/world/world.hpp"
 #include "commands.hpp"
 
 namespace {
@@ -21,7 +22,9 @@ std::string subcommand_list(CLI::App& app) {
 
 int main(int argc, char** argv) {
   CLI::App app{"amosclimb: AMOS II reactive climbing simulator"};
-  app.set_version_flag("--version", std::string("amosclimb ") + AMOSCLIMB_VERSION);
+  const bool mujoco = amosclimb::engine_available(amosclimb::Engine::kMujoco);
+  app.set_version_flag("--version", std::string("amosclimb ") + AMOSCLIMB_VERSION +
+                                        " (engines: ode" + (mujoco ? " mujoco)" : ")"));
   std::vector<std::pair<CLI::App*, amosclimb::cli::Action>> actions;
   const auto add = [&](amosclimb::cli::Action (*f)(CLI::App&)) {
     const size_t before = app.get_subcommands({}).size();

@@ -72,6 +72,10 @@ const BadInput kCases[] = {
     // yaml-cpp's LoadAll loops forever on this (found by fuzz_scenario)
     {"stray_comma_hang", " ,t[ rcurp\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:2: error: not YAML that can be read"},
+    {"engine_unknown", "world: {engine: bullet}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:17: error: 'world.engine' must be one of"},
+    {"engine_mujoco_ideal_servo", "world: {engine: mujoco}\nservo: {model: ideal}\n",
+     "run {D}/f.yaml", "servo.model ideal: mujoco has only the torque_speed servo"},
     {"nan", "duration: .nan\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:11: error: 'duration' must be finite"},
     {"dt_tiny", "world: {dt: 0.00001}\n", "run {D}/f.yaml",
@@ -249,7 +253,6 @@ INSTANTIATE_TEST_SUITE_P(Classes, BadInputTest, ::testing::ValuesIn(kCases),
                            return std::string(i.param.name);
                          });
 
-
 // the urdf table: the shipped amos ii model with one edit, run through a scenario that uses it.
 // "{L}" in the expectation is the line of the edit.
 struct BadUrdf {
@@ -297,11 +300,10 @@ TEST_P(BadUrdfTest, ExitsTwoNamingTheUrdfLine) {
     xml.replace(at, std::string(c.find).size(), c.replace);
   }
   test::write_file(dir + "/robot.urdf", xml);
-  const auto r = test::run_cli("run " + test::source_path("scenarios/stand.yaml") +
-                               " --set robot.urdf=" + dir + "/robot.urdf --trace " + dir +
-                               "/trace.csv");
-  const std::string expect =
-      replaced(replaced(c.expect, "{L}", std::to_string(line)), "{D}", dir);
+  const auto r =
+      test::run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                    " --set robot.urdf=" + dir + "/robot.urdf --trace " + dir + "/trace.csv");
+  const std::string expect = replaced(replaced(c.expect, "{L}", std::to_string(line)), "{D}", dir);
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find(expect), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
@@ -331,8 +333,9 @@ const BadUrdf kUrdfCases[] = {
      "{D}/robot.urdf:{L}: error: <horizontal> attribute 'samples' must be a whole number 1..10000"},
     {"samples_fraction", "<vertical samples=\"1\"", "<vertical samples=\"2.5\"",
      "{D}/robot.urdf:{L}: error: <vertical> attribute 'samples' must be a whole number"},
-    {"rays_product", "<horizontal samples=\"1\" min_angle=\"0\" max_angle=\"0\"/>\n        "
-                     "<vertical samples=\"1\"",
+    {"rays_product",
+     "<horizontal samples=\"1\" min_angle=\"0\" max_angle=\"0\"/>\n        "
+     "<vertical samples=\"1\"",
      "<horizontal samples=\"1000\" min_angle=\"0\" max_angle=\"0\"/>\n        "
      "<vertical samples=\"1000\"",
      "error: sensor 'ir_R1' has more than 10000 rays"},
