@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness ...]  (default: all)
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines ...]
+# (default: all)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -9,7 +10,7 @@ bin=build/bin/amosclimb
 results=experiments/results
 mkdir -p "$results" out
 studies=("$@")
-((${#studies[@]})) || studies=(paper ablation limit randomised robustness)
+((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines)
 
 # keeps a study's tables and plot: summary.csv, summary.json and its png
 keep() {
@@ -54,6 +55,12 @@ for study in "${studies[@]}"; do
       keep robustness out/robustness
       /usr/bin/python3 build/share/amosclimb/scripts/plot_cells.py out/robustness "$results/robustness.png"
       cp out/robustness.txt "$results/robustness_table.txt" ;;
+    engines)
+      [[ -f out/paper_sweep/summary.json ]] || sweep paper_sweep
+      sweep paper_sweep_mujoco
+      keep paper_sweep_mujoco out/paper_sweep_mujoco
+      cp out/paper_sweep_mujoco.txt "$results/paper_sweep_mujoco_table.txt"
+      "$bin" compare out/paper_sweep out/paper_sweep_mujoco | tee "$results/ode_vs_mujoco.txt" ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac
 done
