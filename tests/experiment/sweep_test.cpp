@@ -126,6 +126,21 @@ TEST_F(SweepTest, MergeKeepsTheExperimentName) {
   EXPECT_EQ(test::read_file(path("merged/summary.json")), whole);
 }
 
+// shards of two different experiments are not merged, whichever comes first
+TEST_F(SweepTest, MergeRefusesShardsOfAnotherExperiment) {
+  const std::string a = write_experiment(small_experiment(), "a.yaml");
+  const std::string b =
+      write_experiment(small_experiment(", \"world.contact.friction=0.9\""), "b.yaml");
+  sweep(a, path("a0"), "--shard 0/2");
+  sweep(b, path("b1"), "--shard 1/2");
+  for (const auto& order : {path("a0") + " " + path("b1"), path("b1") + " " + path("a0")}) {
+    const auto m = test::run_cli("merge " + order + " --out " + path("merged"));
+    EXPECT_EQ(m.exit_code, 2) << m.err;
+    EXPECT_NE(m.err.find("holds another experiment"), std::string::npos) << m.err;
+    EXPECT_FALSE(fs::exists(path("merged/summary.json")));
+  }
+}
+
 // starts the sweep in its own process group, so that killing the group kills its workers too
 pid_t start_sweep_in_background(const std::string& experiment, const std::string& out) {
   const pid_t pid = fork();
