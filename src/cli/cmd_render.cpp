@@ -1,5 +1,6 @@
 // amosclimb render SCENARIO.yaml --out DIR: one trial rendered off-screen to numbered png
 // frames, optionally joined into a video by ffmpeg.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -39,7 +40,14 @@ struct RenderOptions {
   std::vector<std::string> sets;
   std::string video;
   bool overlay = true;
+  bool profile = false;
 };
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 [[noreturn]] void fail(const std::string& option, const std::string& message) {
   throw Error(option + ": error: " + message);
@@ -94,6 +102,30 @@ void make_video(const RenderOptions& o) {
                 std::to_string(status) + ")");
 }
 
+// the split of a frame's wall time; physics is the trial's time outside the frame hook
+void print_profile(const FrameProfile& p, const CameraConfig& camera, double physics_s,
+                   double wall_s) {
+  const double n = p.frames > 0 ? static_cast<double>(p.frames) : 1.0;
+  const auto line = [&](const char* name, double seconds, const std::string& note = "") {
+    char text[96];
+    std::snprintf(text, sizeof text, "  %-10s %7.2f ms", name, 1e3 * seconds / n);
+    std::cout << text << note << "\n";
+  };
+  std::cout << "profile: " << p.frames << " frames of " << camera.width << "x" << camera.height
+            << ", per frame:\n";
+  line("physics", physics_s);
+  line("render", p.render_s);
+  line("read-back", p.readback_s);
+  line("overlay", p.overlay_s);
+  char hidden[96];
+  std::snprintf(hidden, sizeof hidden, ", %.2f ms of it hidden behind the next frames",
+                1e3 * (p.encode_s - p.encode_wait_s) / n);
+  line("encode", p.encode_s, hidden);
+  char total[64];
+  std::snprintf(total, sizeof total, " (%.2f s for all frames)", wall_s);
+  line("wall", wall_s, total);
+}
+
 int run(const RenderOptions& o) {
   CameraConfig camera;
   parse_size(o.size, camera);
@@ -132,14 +164,23 @@ int run(const RenderOptions& o) {
   const auto frames = load_frame_sink(model, sink);
   TrialHooks hooks;
   hooks.frame_interval_s = 1.0 / o.fps;
-  hooks.on_frame = [&](const World& world) { frames->write(world); };
+  double frame_s = 0.0;  // wall time spent in the frame hook
+  hooks.on_frame = [&](const World& world) {
+    const auto start = Clock::now();
+    frames->write(world);
+    frame_s += seconds_since(start);
+  };
   const TrialResult r = run_trial(model, scenario, seed, hooks);
+  const auto finish_start = Clock::now();
   frames->finish(to_string(r.outcome));
+  const double finish_s = seconds_since(finish_start);
 
   std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
             << " s (seed " << r.seed << "), " << frames->count() << " frames in " << o.out
             << ", wall time " << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
+  if (o.profile)
+    print_profile(frames->profile(), camera, r.wall_time_s - frame_s, r.wall_time_s + finish_s);
   if (!o.video.empty()) {
     make_video(o);
     std::cout << "  video " << o.video << "\n";
@@ -173,6 +214,8 @@ Action add_render_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_option("--video", o->video, "also join the frames into this mp4 with ffmpeg");
   cmd->add_flag("--no-overlay", *no_overlay, "leave out the time and outcome text");
+  cmd->add_flag("--profile", o->profile,
+                "print where each frame's time goes: physics, render, read-back, encode");
   return [o, height, duration, h, d, no_overlay] {
     if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
     if (h->count()) {

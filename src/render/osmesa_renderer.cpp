@@ -1,6 +1,7 @@
 // the only osmesa and gl user: fixed-function drawing of the shapes into an off-screen buffer.
 #include <GL/osmesa.h>
 
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -17,6 +18,10 @@ constexpr double kGroundHalf = 12.0;  // ground drawn this far around the focus 
 constexpr double kGroundTile = 0.25;  // checker tile [m]
 constexpr float kAmbient = 0.35f;     // light everywhere, fraction of the colour
 constexpr float kDiffuse = 0.65f;     // sun at normal incidence; sums to 1, never clips
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
 
 std::string size_text(int w, int h) {
   return std::to_string(w) + "x" + std::to_string(h);
@@ -103,6 +108,7 @@ struct Renderer::Impl {
   render::Mesh sphere = render::unit_sphere(24, 12);
   render::Mesh cylinder = render::unit_cylinder(24);
   render::Mesh ground;
+  RenderTimes times;
 
   Impl(const RobotModel& model, const CameraConfig& c, const Palette& p)
       : camera(c), palette(p), context(c.width, c.height) {
@@ -256,6 +262,7 @@ Renderer::~Renderer() = default;
 Image Renderer::render(const std::vector<GeomView>& geoms, const Vec3& focus,
                        const std::string& overlay_text) {
   Impl& s = *impl_;
+  const auto start = std::chrono::steady_clock::now();
   s.context.make_current();
   const Rgb& sky = s.palette.sky;
   glClearColor(sky.r, sky.g, sky.b, 1.0f);
@@ -277,8 +284,11 @@ Image Renderer::render(const std::vector<GeomView>& geoms, const Vec3& focus,
   }
   if (cut) s.draw_cut_obstacles(geoms, focus);
   glFinish();
+  s.times.draw_s = seconds_since(start);
 
+  const auto read_start = std::chrono::steady_clock::now();
   Image img = s.read_image();
+  s.times.readback_s = seconds_since(read_start);
   draw_overlay(img, overlay_text, s.palette);
   return img;
 }
@@ -288,6 +298,9 @@ const CameraConfig& Renderer::camera() const {
 }
 const Palette& Renderer::palette() const {
   return impl_->palette;
+}
+const RenderTimes& Renderer::last_times() const {
+  return impl_->times;
 }
 
 }  // namespace amosclimb

@@ -18,6 +18,16 @@ struct FrameSinkConfig {
   bool overlay = true;  // time (and at the end the outcome) in the top left
 };
 
+// where the frames' wall time went, summed over the frames so far [s]
+struct FrameProfile {
+  long frames = 0;
+  double render_s = 0.0;       // drawing (Renderer::last_times().draw_s)
+  double readback_s = 0.0;     // gl buffer to rgb image
+  double overlay_s = 0.0;      // the text overlay and handing the frame on
+  double encode_s = 0.0;       // png encoding and writing, wherever it ran
+  double encode_wait_s = 0.0;  // of encode_s, what the caller waited for (the rest was hidden)
+};
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
@@ -25,6 +35,7 @@ class FrameSink {
   // rewrites the last frame with the outcome in its overlay
   virtual void finish(const std::string& outcome) = 0;
   virtual long count() const = 0;
+  virtual FrameProfile profile() const = 0;
 };
 
 std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameSinkConfig& config);

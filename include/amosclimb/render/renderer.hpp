@@ -57,6 +57,12 @@ struct Image {
   std::vector<std::uint8_t> rgb;  // width * height * 3
 };
 
+// wall time of the last render, by stage [s]
+struct RenderTimes {
+  double draw_s = 0.0;      // drawing, until the gl work is done
+  double readback_s = 0.0;  // the gl buffer copied into the rgb image
+};
+
 // one off-screen gl context with its own framebuffer; not thread-safe, one per thread
 class Renderer {
  public:
@@ -73,6 +79,7 @@ class Renderer {
 
   const CameraConfig& camera() const;
   const Palette& palette() const;
+  const RenderTimes& last_times() const;
 
  private:
   struct Impl;
