@@ -1,25 +1,29 @@
-// renders each frame as the trial reaches it; the last one is kept to add the outcome later.
+// renders each frame as the trial reaches it and hands it to the writer thread. the newest
+// frame is held back one step, so that the last one gets the outcome in its overlay.
 #include "amosclimb/render/frame_sink.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "amosclimb/render/png_writer.hpp"
+#include "frame_writer.hpp"
 
 namespace amosclimb {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kQueuedFrames = 2;  // rendered frames waiting for the writer
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 std::string frame_path(const std::string& dir, long index) {
   char name[32];
   std::snprintf(name, sizeof name, "frame_%06ld.png", index);
   return (std::filesystem::path(dir) / name).string();
-}
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
 std::string time_text(const std::string& name, double t) {
@@ -28,53 +32,64 @@ std::string time_text(const std::string& name, double t) {
   return name + text;
 }
 
+struct HeldFrame {
+  Image image;
+  double time = 0.0;  // simulated [s]
+  long index = 0;
+};
+
 class PngFrameSink : public FrameSink {
  public:
   PngFrameSink(const RobotModel& model, const FrameSinkConfig& c)
       : renderer_(model, c.camera),
         config_(c),
-        trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
+        trunk_(std::max(model.link_index("trunk_rear"), 0)),
+        writer_([dir = c.out_dir](const Image& image,
+                                  long index) { write_png(image, frame_path(dir, index)); },
+                kQueuedFrames) {}
 
   void write(const World& world) override {
-    last_ = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
+    Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
     profile_.render_s += renderer_.last_times().draw_s;
     profile_.readback_s += renderer_.last_times().readback_s;
-    const auto overlay_start = Clock::now();
-    last_time_ = world.time();
-    Image shown = last_;
-    if (config_.overlay)
-      draw_overlay(shown, time_text(config_.name, last_time_), renderer_.palette());
-    profile_.overlay_s += seconds_since(overlay_start);
-    encode(shown, count_++);
+    // the overlay and the hand-over, less the wait for room in the queue (counted apart)
+    const auto start = Clock::now();
+    const double waited = writer_.wait_s();
+    if (held_) send(std::move(*held_), "");
+    held_ = HeldFrame{std::move(image), world.time(), count_++};
+    profile_.overlay_s += seconds_since(start) - (writer_.wait_s() - waited);
     ++profile_.frames;
   }
 
   void finish(const std::string& outcome) override {
-    if (count_ == 0 || !config_.overlay) return;
-    draw_overlay(last_, time_text(config_.name, last_time_) + "  " + outcome, renderer_.palette());
-    encode(last_, count_ - 1);
+    if (held_) send(std::move(*held_), "  " + outcome);
+    held_.reset();
+    writer_.finish();
   }
 
   long count() const override { return count_; }
-  FrameProfile profile() const override { return profile_; }
+
+  FrameProfile profile() const override {
+    FrameProfile p = profile_;
+    p.encode_s = writer_.encode_s();
+    p.encode_wait_s = writer_.wait_s();
+    return p;
+  }
 
  private:
+  void send(HeldFrame frame, const std::string& tail) {
+    if (config_.overlay)
+      draw_overlay(frame.image, time_text(config_.name, frame.time) + tail, renderer_.palette());
+    writer_.push(std::move(frame.image), frame.index);
+  }
+
   Renderer renderer_;
   FrameSinkConfig config_;
   int trunk_;
-  Image last_;
-  double last_time_ = 0.0;
+  std::optional<HeldFrame> held_;
   long count_ = 0;
   FrameProfile profile_;
-
-  // on this thread: all of it is waited for
-  void encode(const Image& image, long index) {
-    const auto start = Clock::now();
-    write_png(image, frame_path(config_.out_dir, index));
-    const double spent = seconds_since(start);
-    profile_.encode_s += spent;
-    profile_.encode_wait_s += spent;
-  }
+  render::FrameWriter writer_;  // last: its thread stops before the rest goes
 };
 
 }  // namespace

@@ -31,8 +31,9 @@ struct FrameProfile {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
+  // renders the world's frame; it is written in the background, the newest one held back
   virtual void write(const World& world) = 0;
-  // rewrites the last frame with the outcome in its overlay
+  // writes the last frame with the outcome in its overlay and waits until all are written
   virtual void finish(const std::string& outcome) = 0;
   virtual long count() const = 0;
   virtual FrameProfile profile() const = 0;

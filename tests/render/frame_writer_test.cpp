@@ -1,0 +1,70 @@
+#include "render/frame_writer.hpp"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <stdexcept>
+#include <vector>
+
+namespace amosclimb::render {
+namespace {
+
+Image tagged(int tag) {
+  Image img;
+  img.width = 1;
+  img.height = 1;
+  img.rgb = {static_cast<std::uint8_t>(tag), 0, 0};
+  return img;
+}
+
+TEST(FrameWriter, WritesEveryFrameInOrder) {
+  std::vector<long> seen;
+  FrameWriter writer(
+      [&](const Image& image, long index) {
+        EXPECT_EQ(image.rgb[0], index % 256);
+        seen.push_back(index);
+      },
+      2);
+  for (int k = 0; k < 50; ++k) writer.push(tagged(k), k);
+  writer.finish();
+  ASSERT_EQ(seen.size(), 50u);
+  for (int k = 0; k < 50; ++k) EXPECT_EQ(seen[k], k);
+  EXPECT_GE(writer.encode_s(), 0.0);
+}
+
+TEST(FrameWriter, NeverHoldsMoreThanItsCapacity) {
+  std::atomic<int> pushed{0}, written{0};
+  int most_ahead = 0;
+  FrameWriter writer(
+      [&](const Image&, long) {
+        most_ahead = std::max(most_ahead, pushed.load() - written.load());
+        ++written;
+      },
+      1);
+  for (int k = 0; k < 30; ++k) {
+    writer.push(tagged(k), k);
+    ++pushed;
+  }
+  writer.finish();
+  EXPECT_EQ(written.load(), 30);
+  // one in the queue, one being written, one just pushed
+  EXPECT_LE(most_ahead, 3);
+}
+
+TEST(FrameWriter, AnEncodeErrorComesBackToTheCaller) {
+  FrameWriter writer(
+      [](const Image&, long index) {
+        if (index == 3) throw std::runtime_error("disk full");
+      },
+      2);
+  try {
+    for (int k = 0; k < 100; ++k) writer.push(tagged(k), k);
+    writer.finish();
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "disk full");
+  }
+}
+
+}  // namespace
+}  // namespace amosclimb::render
