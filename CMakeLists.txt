@@ -63,10 +63,12 @@ target_link_libraries(amosclimb_core
   PRIVATE PkgConfig::ODE PkgConfig::TINYXML ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
 amosclimb_warnings(amosclimb_core)
 
-# the renderer: a shared module that only `amosclimb render` loads (OSMesa maps ~45 MB of llvm)
-file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+# the renderer: a shared module that only `amosclimb render` loads (OSMesa maps ~45 MB of llvm);
+# src/render/gl/ is the only code that includes gl
+file(GLOB_RECURSE RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
 add_library(amosclimb_render SHARED ${RENDER_SOURCES})
 set_target_properties(amosclimb_render PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/amosclimb)
+target_include_directories(amosclimb_render PRIVATE src)
 target_link_libraries(amosclimb_render PUBLIC amosclimb_core PRIVATE PkgConfig::OSMESA PNG::PNG Threads::Threads)
 amosclimb_warnings(amosclimb_render)
 

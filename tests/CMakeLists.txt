@@ -46,6 +46,10 @@ set_tests_properties(install_relocatable PROPERTIES TIMEOUT 120)
 add_executable(bench_results ${CMAKE_CURRENT_SOURCE_DIR}/bench/results_bench.cpp)
 target_link_libraries(bench_results PRIVATE amosclimb_core)
 amosclimb_warnings(bench_results)
+add_executable(bench_render ${CMAKE_CURRENT_SOURCE_DIR}/bench/render_bench.cpp)
+target_link_libraries(bench_render PRIVATE amosclimb_core amosclimb_render)
+target_compile_definitions(bench_render PRIVATE AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+amosclimb_warnings(bench_render)
 
 # the fuzz targets replayed without libfuzzer on their seeds and on every input that once
 # crashed (tests/fuzz/regressions/TARGET/); the fuzzing itself is scripts/fuzz.sh

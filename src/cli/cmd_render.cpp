@@ -114,7 +114,9 @@ void print_profile(const FrameProfile& p, const CameraConfig& camera, double phy
   std::cout << "profile: " << p.frames << " frames of " << camera.width << "x" << camera.height
             << ", per frame:\n";
   line("physics", physics_s);
-  line("render", p.render_s);
+  char shadow[64];
+  std::snprintf(shadow, sizeof shadow, ", of it %.2f ms for the shadow", 1e3 * p.shadow_s / n);
+  line("render", p.render_s, shadow);
   line("read-back", p.readback_s);
   line("overlay", p.overlay_s);
   char hidden[96];

@@ -51,6 +51,7 @@ class PngFrameSink : public FrameSink {
   void write(const World& world) override {
     Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
     profile_.render_s += renderer_.last_times().draw_s;
+    profile_.shadow_s += renderer_.last_times().shadow_s;
     profile_.readback_s += renderer_.last_times().readback_s;
     // the overlay and the hand-over, less the wait for room in the queue (counted apart)
     const auto start = Clock::now();

@@ -1,4 +1,4 @@
-// tessellation of the unit shapes and the ground checker.
+// tessellation of the unit shapes and of heightfields.
 #include "mesh.hpp"
 
 #include <cmath>
@@ -8,26 +8,54 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-void push(std::vector<float>& out, double x, double y, double z) {
-  out.push_back(static_cast<float>(x));
-  out.push_back(static_cast<float>(y));
-  out.push_back(static_cast<float>(z));
+std::uint32_t add_vertex(Mesh& m, double x, double y, double z, double nx, double ny, double nz,
+                         double stretch) {
+  const auto f = [](double v) { return static_cast<float>(v); };
+  m.vertices.push_back(Vertex{{f(x), f(y), f(z)}, {f(nx), f(ny), f(nz)}, f(stretch)});
+  return static_cast<std::uint32_t>(m.vertices.size() - 1);
 }
 
-// two triangles a b c, a c d with one shared normal
-void quad(Mesh& m, const double* a, const double* b, const double* c, const double* d,
-          const double* n) {
-  for (const double* p : {a, b, c, a, c, d}) {
-    push(m.vertices, p[0], p[1], p[2]);
-    push(m.normals, n[0], n[1], n[2]);
+void add_triangle(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+  m.indices.insert(m.indices.end(), {a, b, c});
+}
+
+// a b c d counter-clockwise
+void add_quad(Mesh& m, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  add_triangle(m, a, b, c);
+  add_triangle(m, a, c, d);
+}
+
+// one hemisphere (sign +1 the top) as rings from the equator up to a pole; returns the index
+// of its equator ring's first vertex
+std::uint32_t add_hemisphere(Mesh& m, int slices, int stacks, int sign) {
+  const std::uint32_t first = static_cast<std::uint32_t>(m.vertices.size());
+  for (int j = 0; j < stacks; ++j) {
+    const double lat = 0.5 * kPi * j / stacks;
+    for (int i = 0; i < slices; ++i) {
+      const double lon = 2.0 * kPi * i / slices;
+      const double x = std::cos(lat) * std::cos(lon), y = std::cos(lat) * std::sin(lon);
+      const double z = sign * std::sin(lat);
+      add_vertex(m, x, y, z, x, y, z, 0.5 * sign);
+    }
   }
-}
-
-// a point on the unit sphere at longitude u, latitude v (both radians)
-void sphere_point(double u, double v, double* p) {
-  p[0] = std::cos(v) * std::cos(u);
-  p[1] = std::cos(v) * std::sin(u);
-  p[2] = std::sin(v);
+  const std::uint32_t pole = add_vertex(m, 0, 0, sign, 0, 0, sign, 0.5 * sign);
+  const auto at = [&](int j, int i) { return first + j * slices + (i % slices); };
+  for (int j = 0; j < stacks; ++j) {
+    for (int i = 0; i < slices; ++i) {
+      const std::uint32_t a = at(j, i), b = at(j, i + 1);
+      const std::uint32_t c = j + 1 < stacks ? at(j + 1, i + 1) : pole;
+      const std::uint32_t d = j + 1 < stacks ? at(j + 1, i) : pole;
+      // seen from outside the top runs a b c d, the bottom the mirror
+      if (sign > 0) {
+        add_triangle(m, a, b, c);
+        if (c != d) add_triangle(m, a, c, d);
+      } else {
+        add_triangle(m, a, c, b);
+        if (c != d) add_triangle(m, a, d, c);
+      }
+    }
+  }
+  return first;
 }
 
 }  // namespace
@@ -38,72 +66,67 @@ Mesh unit_box() {
   for (int axis = 0; axis < 3; ++axis) {
     for (int sign : {-1, 1}) {
       const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      double n[3] = {0, 0, 0};
-      n[axis] = sign;
-      double c[4][3];
       const double us[4] = {-0.5, 0.5, 0.5, -0.5}, vs[4] = {-0.5, -0.5, 0.5, 0.5};
+      std::uint32_t corner[4];
       for (int k = 0; k < 4; ++k) {
         const int kk = sign > 0 ? k : 3 - k;
-        c[k][axis] = 0.5 * sign;
-        c[k][u] = us[kk];
-        c[k][v] = vs[kk];
+        double p[3], n[3] = {0, 0, 0};
+        p[axis] = 0.5 * sign;
+        p[u] = us[kk];
+        p[v] = vs[kk];
+        n[axis] = sign;
+        corner[k] = add_vertex(m, p[0], p[1], p[2], n[0], n[1], n[2], 0.0);
       }
-      quad(m, c[0], c[1], c[2], c[3], n);
+      add_quad(m, corner[0], corner[1], corner[2], corner[3]);
     }
   }
   return m;
 }
 
-Mesh unit_sphere(int slices, int stacks) {
+Mesh unit_capsule(int slices, int cap_stacks) {
   Mesh m;
-  for (int j = 0; j < stacks; ++j) {
-    const double v0 = -kPi / 2 + kPi * j / stacks, v1 = -kPi / 2 + kPi * (j + 1) / stacks;
-    for (int i = 0; i < slices; ++i) {
-      const double u0 = 2 * kPi * i / slices, u1 = 2 * kPi * (i + 1) / slices;
-      double a[3], b[3], c[3], d[3];
-      sphere_point(u0, v0, a);
-      sphere_point(u1, v0, b);
-      sphere_point(u1, v1, c);
-      sphere_point(u0, v1, d);
-      // on the unit sphere the normal is the point itself
-      for (const double* p : {a, b, c, a, c, d}) {
-        push(m.vertices, p[0], p[1], p[2]);
-        push(m.normals, p[0], p[1], p[2]);
-      }
-    }
-  }
-  return m;
-}
-
-Mesh unit_cylinder(int slices) {
-  Mesh m;
+  const std::uint32_t top = add_hemisphere(m, slices, cap_stacks, +1);
+  const std::uint32_t bottom = add_hemisphere(m, slices, cap_stacks, -1);
+  // the wall joins the two equators
   for (int i = 0; i < slices; ++i) {
-    const double u0 = 2 * kPi * i / slices, u1 = 2 * kPi * (i + 1) / slices;
-    const double c0 = std::cos(u0), s0 = std::sin(u0), c1 = std::cos(u1), s1 = std::sin(u1);
-    const double a[3] = {c0, s0, -0.5}, b[3] = {c1, s1, -0.5}, c[3] = {c1, s1, 0.5},
-                 d[3] = {c0, s0, 0.5};
-    const double n0[3] = {c0, s0, 0}, n1[3] = {c1, s1, 0};
-    const double* normal_of[6] = {n0, n1, n1, n0, n1, n0};
-    const double* corner[6] = {a, b, c, a, c, d};
-    for (int k = 0; k < 6; ++k) {
-      push(m.vertices, corner[k][0], corner[k][1], corner[k][2]);
-      push(m.normals, normal_of[k][0], normal_of[k][1], normal_of[k][2]);
-    }
+    const std::uint32_t b0 = bottom + i, b1 = bottom + (i + 1) % slices;
+    const std::uint32_t t0 = top + i, t1 = top + (i + 1) % slices;
+    add_quad(m, b0, b1, t1, t0);
   }
   return m;
 }
 
-Mesh checker_ground(double half_extent, double tile, const Rgb& light, const Rgb& dark) {
+Mesh unit_quad() {
   Mesh m;
-  const int n = static_cast<int>(std::ceil(half_extent / tile));
-  const double up[3] = {0, 0, 1};
-  for (int iy = -n; iy < n; ++iy) {
-    for (int ix = -n; ix < n; ++ix) {
-      const double x0 = ix * tile, x1 = x0 + tile, y0 = iy * tile, y1 = y0 + tile;
-      const double a[3] = {x0, y0, 0}, b[3] = {x1, y0, 0}, c[3] = {x1, y1, 0}, d[3] = {x0, y1, 0};
-      quad(m, a, b, c, d, up);
-      const Rgb& col = ((ix + iy) % 2 == 0) ? light : dark;
-      for (int k = 0; k < 6; ++k) push(m.colours, col.r, col.g, col.b);
+  const double xs[4] = {-0.5, 0.5, 0.5, -0.5}, ys[4] = {-0.5, -0.5, 0.5, 0.5};
+  for (int k = 0; k < 4; ++k) add_vertex(m, xs[k], ys[k], 0, 0, 0, 1, 0.0);
+  add_quad(m, 0, 1, 2, 3);
+  return m;
+}
+
+Mesh heightfield_mesh(const HeightfieldView& f) {
+  Mesh m;
+  const auto h = [&](int ix, int iy) {
+    ix = std::max(0, std::min(ix, f.nx - 1));
+    iy = std::max(0, std::min(iy, f.ny - 1));
+    return f.heights[static_cast<size_t>(iy) * f.nx + ix];
+  };
+  for (int iy = 0; iy < f.ny; ++iy) {
+    for (int ix = 0; ix < f.nx; ++ix) {
+      // slopes by central differences (one-sided at the border)
+      const double dx = (h(ix + 1, iy) - h(ix - 1, iy)) /
+                        (f.cell_m * (std::min(ix + 1, f.nx - 1) - std::max(ix - 1, 0)));
+      const double dy = (h(ix, iy + 1) - h(ix, iy - 1)) /
+                        (f.cell_m * (std::min(iy + 1, f.ny - 1) - std::max(iy - 1, 0)));
+      const double len = std::sqrt(dx * dx + dy * dy + 1.0);
+      add_vertex(m, f.origin.x() + ix * f.cell_m, f.origin.y() + iy * f.cell_m,
+                 f.origin.z() + h(ix, iy), -dx / len, -dy / len, 1.0 / len, 0.0);
+    }
+  }
+  for (int iy = 0; iy + 1 < f.ny; ++iy) {
+    for (int ix = 0; ix + 1 < f.nx; ++ix) {
+      const std::uint32_t a = iy * f.nx + ix;
+      add_quad(m, a, a + 1, a + 1 + f.nx, a + f.nx);
     }
   }
   return m;

@@ -22,6 +22,7 @@ struct FrameSinkConfig {
 struct FrameProfile {
   long frames = 0;
   double render_s = 0.0;       // drawing (Renderer::last_times().draw_s)
+  double shadow_s = 0.0;       // of render_s: the light map and the shadowed redraw
   double readback_s = 0.0;     // gl buffer to rgb image
   double overlay_s = 0.0;      // the text overlay and handing the frame on
   double encode_s = 0.0;       // png encoding and writing, wherever it ran

@@ -28,6 +28,23 @@ struct CameraConfig {
   double far_m = 60.0;
 };
 
+// how the picture is made, apart from where it is seen from
+struct ShadingConfig {
+  int supersample = 1;           // anti-aliasing: each pixel the mean of n x n samples, 1 or 2
+  bool shadows = true;           // the robot's soft shadow from the sun
+  double shadow_blur_m = 0.012;  // about half the width of the shadow's soft edge [m]
+  int shadow_map_px = 256;       // side of the square light map around the robot [px]
+};
+
+// a grid of heights drawn as terrain, checkered like the ground
+struct HeightfieldView {
+  Vec3 origin = Vec3::Zero();   // world position of sample (0, 0) at height 0 [m]
+  double cell_m = 0.1;          // sample spacing along x and y [m]
+  int nx = 0;                   // samples along x, at least 2
+  int ny = 0;                   // samples along y, at least 2
+  std::vector<double> heights;  // nx * ny, heights[iy * nx + ix] above origin.z [m]
+};
+
 // a linear colour, each channel in [0, 1]
 struct Rgb {
   float r = 0, g = 0, b = 0;
@@ -59,15 +76,17 @@ struct Image {
 
 // wall time of the last render, by stage [s]
 struct RenderTimes {
-  double draw_s = 0.0;      // drawing, until the gl work is done
+  double draw_s = 0.0;      // drawing, until the gl work is done (the light map included)
+  double shadow_s = 0.0;    // of draw_s: the light map drawn, read, blurred and uploaded
   double readback_s = 0.0;  // the gl buffer copied into the rgb image
 };
 
 // one off-screen gl context with its own framebuffer; not thread-safe, one per thread
 class Renderer {
  public:
-  // throws amosclimb::Error for a bad camera or when no context can be made
-  Renderer(const RobotModel& model, const CameraConfig& camera, const Palette& palette = {});
+  // throws amosclimb::Error for a bad camera or shading, or when no context can be made
+  Renderer(const RobotModel& model, const CameraConfig& camera, const ShadingConfig& shading = {},
+           const Palette& palette = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -77,7 +96,12 @@ class Renderer {
   Image render(const std::vector<GeomView>& geoms, const Vec3& focus,
                const std::string& overlay_text);
 
+  // terrain drawn in every later frame, shaded by the robot's shadow like the ground;
+  // replaces the earlier set; throws amosclimb::Error for a malformed grid
+  void set_heightfields(const std::vector<HeightfieldView>& fields);
+
   const CameraConfig& camera() const;
+  const ShadingConfig& shading() const;
   const Palette& palette() const;
   const RenderTimes& last_times() const;
 
