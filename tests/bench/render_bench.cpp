@@ -1,5 +1,5 @@
 // benchmark (not a test): the renderer alone on the scenes of a 13 cm climb.
-// usage: bench_render [WxH] [supersample] [shadows 0|1] [frames]
+// usage: bench_render [WxH] [supersample] [shadows 0|1] [frames] [shadow map px]
 // the trial runs once, keeping the shapes every half second; those scenes are then drawn in
 // turn and the stages timed (median and mean per frame), png encoding included.
 #include <algorithm>
@@ -70,6 +70,7 @@ int main(int argc, char** argv) {
   if (argc > 2) shading.supersample = std::atoi(argv[2]);
   if (argc > 3) shading.shadows = std::atoi(argv[3]) != 0;
   const int frames = argc > 4 ? std::atoi(argv[4]) : 200;
+  if (argc > 5) shading.shadow_map_px = std::atoi(argv[5]);
 
   const Scenario scenario =
       load_scenario(AMOSCLIMB_SOURCE_DIR "/scenarios/step_13cm.yaml", {"duration=100"});

@@ -6,8 +6,9 @@
 
 namespace amosclimb {
 
-// writes path.tmp (zlib level 1, sub filter: fast) and renames it onto path, so a reader never
-// sees half a file; throws amosclimb::Error on failure
+// writes path.tmp (zlib level 1, no row filter: fastest here at about the size of the sub
+// filter) and renames it onto path, so a reader never sees half a file; throws
+// amosclimb::Error on failure
 void write_png(const Image& image, const std::string& path);
 
 // reads an 8-bit rgb png back (for checks and tests); throws amosclimb::Error

@@ -33,7 +33,7 @@ struct ShadingConfig {
   int supersample = 1;           // anti-aliasing: each pixel the mean of n x n samples, 1 or 2
   bool shadows = true;           // the robot's soft shadow from the sun
   double shadow_blur_m = 0.012;  // about half the width of the shadow's soft edge [m]
-  int shadow_map_px = 256;       // side of the square light map around the robot [px]
+  int shadow_map_px = 128;       // side of the square light map around the robot [px]
 };
 
 // a grid of heights drawn as terrain, checkered like the ground
