@@ -34,6 +34,7 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string camera = "side";
   double fov_deg = 45.0;  // vertical field of view
+  int aa = 1;             // supersampling: each pixel the mean of aa x aa samples
   std::string seed = "1";
   std::optional<double> height;    // [m]
   std::optional<double> duration;  // [s]
@@ -103,7 +104,7 @@ void make_video(const RenderOptions& o) {
 }
 
 // the split of a frame's wall time; physics is the trial's time outside the frame hook
-void print_profile(const FrameProfile& p, const CameraConfig& camera, double physics_s,
+void print_profile(const FrameProfile& p, const CameraConfig& camera, int aa, double physics_s,
                    double wall_s) {
   const double n = p.frames > 0 ? static_cast<double>(p.frames) : 1.0;
   const auto line = [&](const char* name, double seconds, const std::string& note = "") {
@@ -112,7 +113,7 @@ void print_profile(const FrameProfile& p, const CameraConfig& camera, double phy
     std::cout << text << note << "\n";
   };
   std::cout << "profile: " << p.frames << " frames of " << camera.width << "x" << camera.height
-            << ", per frame:\n";
+            << ", aa " << aa << ", per frame:\n";
   line("physics", physics_s);
   char shadow[64];
   std::snprintf(shadow, sizeof shadow, ", of it %.2f ms for the shadow", 1e3 * p.shadow_s / n);
@@ -160,6 +161,7 @@ int run(const RenderOptions& o) {
 
   FrameSinkConfig sink;
   sink.camera = camera;
+  sink.shading.supersample = o.aa;
   sink.out_dir = o.out;
   sink.name = scenario.name;
   sink.overlay = o.overlay;
@@ -182,7 +184,8 @@ int run(const RenderOptions& o) {
             << ", wall time " << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
   if (o.profile)
-    print_profile(frames->profile(), camera, r.wall_time_s - frame_s, r.wall_time_s + finish_s);
+    print_profile(frames->profile(), camera, o.aa, r.wall_time_s - frame_s,
+                  r.wall_time_s + finish_s);
   if (!o.video.empty()) {
     make_video(o);
     std::cout << "  video " << o.video << "\n";
@@ -209,6 +212,10 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   cmd->add_option("--camera", o->camera, "side, chase or front")->capture_default_str();
   cmd->add_option("--fov", o->fov_deg, "vertical field of view [deg]")->capture_default_str();
+  cmd->add_option("--aa", o->aa,
+                  "anti-aliasing: 1 none, 2 each pixel the mean of 2x2 samples (about 4x the "
+                  "render time)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "trial seed")->capture_default_str();
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
@@ -220,6 +227,7 @@ Action add_render_command(CLI::App& app) {
                 "print where each frame's time goes: physics, render, read-back, encode");
   return [o, height, duration, h, d, no_overlay] {
     if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
+    if (o->aa != 1 && o->aa != 2) fail("--aa", "must be 1 or 2, got " + std::to_string(o->aa));
     if (h->count()) {
       if (!(*height > 0 && *height <= 1.0))
         fail("--height", "must be a positive number of metres, at most 1");

@@ -41,7 +41,7 @@ struct HeldFrame {
 class PngFrameSink : public FrameSink {
  public:
   PngFrameSink(const RobotModel& model, const FrameSinkConfig& c)
-      : renderer_(model, c.camera),
+      : renderer_(model, c.camera, c.shading),
         config_(c),
         trunk_(std::max(model.link_index("trunk_rear"), 0)),
         writer_([dir = c.out_dir](const Image& image,

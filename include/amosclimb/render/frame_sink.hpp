@@ -13,6 +13,7 @@ namespace amosclimb {
 
 struct FrameSinkConfig {
   CameraConfig camera;
+  ShadingConfig shading;
   std::string out_dir;  // frames go to out_dir/frame_000000.png, ...
   std::string name;     // shown in the overlay
   bool overlay = true;  // time (and at the end the outcome) in the top left
