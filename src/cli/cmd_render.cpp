@@ -69,9 +69,10 @@ void parse_size(const std::string& text, CameraConfig& camera) {
 
 CameraConfig::Kind parse_camera(const std::string& name) {
   if (name == "side") return CameraConfig::kSide;
+  if (name == "track") return CameraConfig::kTrack;
   if (name == "chase") return CameraConfig::kChase;
   if (name == "front") return CameraConfig::kFront;
-  fail("--camera", "expected side, chase or front, got '" + name + "'");
+  fail("--camera", "expected side, track, chase or front, got '" + name + "'");
 }
 
 // frames of an earlier run would otherwise join the video
@@ -210,7 +211,10 @@ Action add_render_command(CLI::App& app) {
       ->required();
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
-  cmd->add_option("--camera", o->camera, "side, chase or front")->capture_default_str();
+  cmd->add_option("--camera", o->camera,
+                  "side (aimed ahead, wide steps cut open), track (trunk centred, fixed offset, "
+                  "nothing cut), chase or front")
+      ->capture_default_str();
   cmd->add_option("--fov", o->fov_deg, "vertical field of view [deg]")->capture_default_str();
   cmd->add_option("--aa", o->aa,
                   "anti-aliasing: 1 none, 2 each pixel the mean of 2x2 samples (about 4x the "

@@ -1,4 +1,4 @@
-// camera placement: side, chase and front views around the trunk.
+// camera placement: side, track, chase and front views around the trunk.
 #include "camera.hpp"
 
 #include <cmath>
@@ -18,6 +18,14 @@ CameraView camera_view(const CameraConfig& c, const Vec3& focus) {
   CameraView v;
   const double d = c.kind == CameraConfig::kSide ? c.side_distance_m : c.distance_m;
   switch (c.kind) {
+    case CameraConfig::kTrack: {
+      // from the robot's right at a fixed offset, aimed at the trunk itself
+      const double el = rad(c.track_elevation_deg);
+      v.target = focus;
+      v.eye =
+          focus + Vec3(0, -c.track_distance_m * std::cos(el), c.track_distance_m * std::sin(el));
+      break;
+    }
     case CameraConfig::kSide: {
       // from the robot's right, looking along +y at the step profile
       const double el = rad(c.side_elevation_deg);

@@ -28,7 +28,7 @@ void check_camera(const CameraConfig& c, int supersample) {
          std::to_string(supersample) + " times is over 8192 px");
   }
   if (!(c.fov_deg > 1.0 && c.fov_deg < 170.0)) fail("fov_deg must be in (1, 170)");
-  for (double d : {c.distance_m, c.side_distance_m}) {
+  for (double d : {c.distance_m, c.side_distance_m, c.track_distance_m}) {
     if (!(d > 0.0 && std::isfinite(d))) fail("camera distances must be positive");
   }
   if (!(c.near_m > 0.0 && c.far_m > c.near_m)) fail("need 0 < near_m < far_m");

@@ -36,8 +36,21 @@ TEST(Camera, FrontLooksBackFromPlusX) {
   EXPECT_LT((v.target - v.eye).x(), 0.0);
 }
 
+TEST(Camera, TrackAimsAtTheTrunkFromAFixedOffset) {
+  const CameraConfig c = config(CameraConfig::kTrack);
+  const CameraView here = camera_view(c, kFocus);
+  const CameraView there = camera_view(c, kFocus + Vec3(0.7, 0.1, 0.05));
+  EXPECT_EQ(here.target, kFocus);
+  EXPECT_NEAR((here.eye - kFocus).norm(), c.track_distance_m, 1e-12);
+  EXPECT_LT(here.eye.y(), kFocus.y());
+  EXPECT_TRUE((there.eye - here.eye).isApprox(Vec3(0.7, 0.1, 0.05), 1e-12));
+  // side aims ahead of the trunk instead
+  EXPECT_GT(camera_view(config(CameraConfig::kSide), kFocus).target.x(), kFocus.x());
+}
+
 TEST(Camera, TargetProjectsToTheImageCentre) {
-  for (auto kind : {CameraConfig::kSide, CameraConfig::kChase, CameraConfig::kFront}) {
+  for (auto kind :
+       {CameraConfig::kSide, CameraConfig::kChase, CameraConfig::kFront, CameraConfig::kTrack}) {
     const CameraConfig c = config(kind);
     const CameraView v = camera_view(c, kFocus);
     double x = 0, y = 0;

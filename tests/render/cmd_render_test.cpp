@@ -55,7 +55,7 @@ TEST(CmdRender, BadCameraIsASetupError) {
   const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_cam") +
                                " --camera top");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, "--camera: error: expected side, chase or front, got 'top'\n");
+  EXPECT_EQ(r.err, "--camera: error: expected side, track, chase or front, got 'top'\n");
 }
 
 TEST(CmdRender, BadSizeIsASetupError) {

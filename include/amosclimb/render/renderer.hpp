@@ -10,9 +10,12 @@
 
 namespace amosclimb {
 
-// where the camera sits relative to the focus (the trunk position)
+// where the camera sits relative to the focus (the trunk position). side and track both look
+// along +y from the robot's right: side aims a little ahead of the trunk and cuts wide
+// obstacles open beside it to show the step's profile; track keeps the trunk in the image
+// centre from a fixed offset and draws everything whole
 struct CameraConfig {
-  enum Kind { kSide, kChase, kFront };
+  enum Kind { kSide, kChase, kFront, kTrack };
   Kind kind = kSide;
   int width = 1280;              // [px]
   int height = 720;              // [px]
@@ -22,9 +25,11 @@ struct CameraConfig {
   double side_distance_m = 1.6;  // side: eye to target [m]
   double side_cut_m = 0.4;       // side: obstacles cut open this far on the camera's side of the
                             // focus, so a wide step shows its profile; <= 0 keeps them whole [m]
-  double side_elevation_deg = 5.0;  // side: a little from above [deg]
-  double lead_m = 0.25;             // side: look this far ahead of the focus along +x [m]
-  double near_m = 0.05;             // clip planes [m]
+  double side_elevation_deg = 5.0;    // side: a little from above [deg]
+  double lead_m = 0.25;               // side: look this far ahead of the focus along +x [m]
+  double track_distance_m = 2.0;      // track: eye to focus, beyond a 3 m wide step's edge [m]
+  double track_elevation_deg = 10.0;  // track: eye above the focus, seen from it [deg]
+  double near_m = 0.05;               // clip planes [m]
   double far_m = 60.0;
 };
 
