@@ -1,5 +1,5 @@
-// amosclimb render SCENARIO.yaml --out DIR: one trial rendered off-screen to numbered png
-// frames, optionally joined into a video by ffmpeg.
+// amosclimb render SCENARIO.yaml --out DIR | --video F.mp4: one trial rendered off-screen to
+// numbered png frames and/or piped into ffmpeg as raw frames.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -8,7 +8,6 @@
 #include <memory>
 #include <optional>
 #include <regex>
-#include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/trial.hpp"
@@ -83,25 +82,8 @@ void remove_old_frames(const std::string& dir) {
   }
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 bool have_ffmpeg() {
   return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
-}
-
-void make_video(const RenderOptions& o) {
-  std::ostringstream cmd;
-  cmd << "ffmpeg -y -loglevel error -framerate " << o.fps << " -i "
-      << shell_quote((fs::path(o.out) / "frame_%06d.png").string()) << " -pix_fmt yuv420p "
-      << shell_quote(o.video);
-  const int status = std::system(cmd.str().c_str());
-  if (status != 0)
-    throw Error("--video: error: ffmpeg failed making " + o.video + " (status " +
-                std::to_string(status) + ")");
 }
 
 // the split of a frame's wall time; physics is the trial's time outside the frame hook
@@ -155,15 +137,19 @@ int run(const RenderOptions& o) {
   const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
 
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
-  remove_old_frames(o.out);
+  if (!o.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
+    remove_old_frames(o.out);
+  }
 
   FrameSinkConfig sink;
   sink.camera = camera;
   sink.shading.supersample = o.aa;
   sink.out_dir = o.out;
+  sink.video_path = o.video;
+  sink.fps = o.fps;
   sink.name = scenario.name;
   sink.overlay = o.overlay;
   const auto frames = load_frame_sink(model, sink);
@@ -181,16 +167,14 @@ int run(const RenderOptions& o) {
   const double finish_s = seconds_since(finish_start);
 
   std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
-            << " s (seed " << r.seed << "), " << frames->count() << " frames in " << o.out
-            << ", wall time " << r.wall_time_s << " s\n";
+            << " s (seed " << r.seed << "), " << frames->count() << " frames "
+            << (o.out.empty() ? "into " + o.video : "in " + o.out)
+            << (o.out.empty() || o.video.empty() ? "" : " and " + o.video) << ", wall time "
+            << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
   if (o.profile)
     print_profile(frames->profile(), camera, o.aa, r.wall_time_s - frame_s,
                   r.wall_time_s + finish_s);
-  if (!o.video.empty()) {
-    make_video(o);
-    std::cout << "  video " << o.video << "\n";
-  }
   return 0;
 }
 
@@ -207,8 +191,7 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--from", o->from, "render a recorded trial of this sweep directory");
   cmd->add_option("--trial", o->trial, "the trial id to render (e.g. h0.130_t007)");
   cmd->add_option("--out", o->out,
-                  "directory for frame_000000.png, ...; old frames there are replaced")
-      ->required();
+                  "directory for frame_000000.png, ...; old frames there are replaced");
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
   cmd->add_option("--camera", o->camera,
@@ -225,13 +208,15 @@ Action add_render_command(CLI::App& app) {
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
   cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")
       ->allow_extra_args(false);
-  cmd->add_option("--video", o->video, "also join the frames into this mp4 with ffmpeg");
+  cmd->add_option("--video", o->video,
+                  "pipe the raw frames into ffmpeg, which writes this mp4 (no pngs unless --out)");
   cmd->add_flag("--no-overlay", *no_overlay, "leave out the time and outcome text");
   cmd->add_flag("--profile", o->profile,
                 "print where each frame's time goes: physics, render, read-back, encode");
   return [o, height, duration, h, d, no_overlay] {
     if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
     if (o->aa != 1 && o->aa != 2) fail("--aa", "must be 1 or 2, got " + std::to_string(o->aa));
+    if (o->out.empty() && o->video.empty()) fail("--out", "needs a directory, or --video F.mp4");
     if (h->count()) {
       if (!(*height > 0 && *height <= 1.0))
         fail("--height", "must be a positive number of metres, at most 1");

@@ -1,5 +1,6 @@
-// renders each frame as the trial reaches it and hands it to the writer thread. the newest
-// frame is held back one step, so that the last one gets the outcome in its overlay.
+// renders each frame as the trial reaches it and hands it to the writer thread, which writes
+// the png and/or feeds ffmpeg. the newest frame is held back one step, so that the last one
+// gets the outcome in its overlay.
 #include "amosclimb/render/frame_sink.hpp"
 
 #include <chrono>
@@ -9,6 +10,7 @@
 
 #include "amosclimb/render/png_writer.hpp"
 #include "frame_writer.hpp"
+#include "video_pipe.hpp"
 
 namespace amosclimb {
 namespace {
@@ -38,15 +40,19 @@ struct HeldFrame {
   long index = 0;
 };
 
-class PngFrameSink : public FrameSink {
+std::unique_ptr<render::VideoPipe> open_video(const FrameSinkConfig& c) {
+  if (c.video_path.empty()) return nullptr;
+  return std::make_unique<render::VideoPipe>(c.video_path, c.camera.width, c.camera.height, c.fps);
+}
+
+class RenderedFrameSink : public FrameSink {
  public:
-  PngFrameSink(const RobotModel& model, const FrameSinkConfig& c)
+  RenderedFrameSink(const RobotModel& model, const FrameSinkConfig& c)
       : renderer_(model, c.camera, c.shading),
         config_(c),
         trunk_(std::max(model.link_index("trunk_rear"), 0)),
-        writer_([dir = c.out_dir](const Image& image,
-                                  long index) { write_png(image, frame_path(dir, index)); },
-                kQueuedFrames) {}
+        video_(open_video(c)),
+        writer_([this](const Image& image, long index) { output(image, index); }, kQueuedFrames) {}
 
   void write(const World& world) override {
     Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
@@ -66,6 +72,7 @@ class PngFrameSink : public FrameSink {
     if (held_) send(std::move(*held_), "  " + outcome);
     held_.reset();
     writer_.finish();
+    if (video_) video_->close();
   }
 
   long count() const override { return count_; }
@@ -78,6 +85,12 @@ class PngFrameSink : public FrameSink {
   }
 
  private:
+  // on the writer thread
+  void output(const Image& image, long index) {
+    if (!config_.out_dir.empty()) write_png(image, frame_path(config_.out_dir, index));
+    if (video_) video_->write(image);
+  }
+
   void send(HeldFrame frame, const std::string& tail) {
     if (config_.overlay)
       draw_overlay(frame.image, time_text(config_.name, frame.time) + tail, renderer_.palette());
@@ -90,13 +103,14 @@ class PngFrameSink : public FrameSink {
   std::optional<HeldFrame> held_;
   long count_ = 0;
   FrameProfile profile_;
+  std::unique_ptr<render::VideoPipe> video_;
   render::FrameWriter writer_;  // last: its thread stops before the rest goes
 };
 
 }  // namespace
 
 std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameSinkConfig& config) {
-  return std::make_unique<PngFrameSink>(model, config);
+  return std::make_unique<RenderedFrameSink>(model, config);
 }
 
 }  // namespace amosclimb

@@ -1,7 +1,10 @@
 // the writer thread and its bounded queue.
 #include "frame_writer.hpp"
 
+#include <pthread.h>
+
 #include <chrono>
+#include <csignal>
 
 namespace amosclimb::render {
 namespace {
@@ -62,8 +65,13 @@ void FrameWriter::rethrow_locked() {
   if (error_) std::rethrow_exception(error_);
 }
 
-// takes the oldest job, encodes it unlocked, until stopped or an encode fails
+// takes the oldest job, encodes it unlocked, until stopped or an encode fails. sigpipe is
+// blocked here, so writing into a pipe whose reader died fails instead of ending the process
 void FrameWriter::run() {
+  sigset_t pipe_signal;
+  sigemptyset(&pipe_signal);
+  sigaddset(&pipe_signal, SIGPIPE);
+  pthread_sigmask(SIG_BLOCK, &pipe_signal, nullptr);
   std::unique_lock<std::mutex> lock(mutex_);
   while (true) {
     changed_.wait(lock, [&] { return stop_ || !queue_.empty(); });

@@ -1,5 +1,6 @@
 #pragma once
-// numbered png frames of a running trial. the renderer lives in its own shared module
+// the frames of a running trial, as numbered pngs and/or piped into ffmpeg for a video. the
+// renderer lives in its own shared module
 // (libamosclimb_render.so, loaded only by `amosclimb render`), so that no other command
 // maps OSMesa and its llvm: the entry point below is what the command line looks up.
 #include <memory>
@@ -14,9 +15,11 @@ namespace amosclimb {
 struct FrameSinkConfig {
   CameraConfig camera;
   ShadingConfig shading;
-  std::string out_dir;  // frames go to out_dir/frame_000000.png, ...
-  std::string name;     // shown in the overlay
-  bool overlay = true;  // time (and at the end the outcome) in the top left
+  std::string out_dir;     // frames go to out_dir/frame_000000.png, ...; empty: no pngs
+  std::string video_path;  // frames piped into ffmpeg, which writes this file; empty: none
+  double fps = 30.0;       // the video's frame rate [1/s]
+  std::string name;        // shown in the overlay
+  bool overlay = true;     // time (and at the end the outcome) in the top left
 };
 
 // where the frames' wall time went, summed over the frames so far [s]
@@ -26,7 +29,7 @@ struct FrameProfile {
   double shadow_s = 0.0;       // of render_s: the light map and the shadowed redraw
   double readback_s = 0.0;     // gl buffer to rgb image
   double overlay_s = 0.0;      // the text overlay and handing the frame on
-  double encode_s = 0.0;       // png encoding and writing, wherever it ran
+  double encode_s = 0.0;       // png encoding and writing (or piping), wherever it ran
   double encode_wait_s = 0.0;  // of encode_s, what the caller waited for (the rest was hidden)
 };
 
