@@ -9,9 +9,7 @@
 namespace amosclimb::render {
 namespace {
 
-constexpr double kFadeM = 0.015;    // a receiver this far behind its occluder is 1/e lit [m]
-constexpr double kMaxEsmK = 80.0;   // keeps exp(k) within float range
-constexpr double kBiasM = 0.002;    // depth bias against self-shadowing [m]
+constexpr double kFadeM = 0.015;    // a receiver this far behind the robot is 1/e lit [m]
 constexpr double kNearGapM = 0.05;  // eye to the robot's bounding sphere [m]
 
 // radius of a sphere around the shape's centre that holds it

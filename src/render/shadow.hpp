@@ -46,7 +46,7 @@ PixelRect shadow_rect(const LightFrame& light, double lowest_z, const CameraConf
 std::vector<PixelRect> rects_around(const PixelRect& inside, const PixelRect& whole);
 
 // the sun on each texel's receiver from the two depths drawn there (receiver, robot; map depth
-// units in [0, 1]): 1, or exp(-gap / fade) where the robot lies a gap nearer the sun
+// units in [0, 1]): 1, or exp(-gap / 1.5 cm) where the robot lies a gap nearer the sun
 void sunlight_from_depths(const std::vector<float>& depths, double depth_m,
                           std::vector<float>& sunlight);
 

@@ -72,6 +72,78 @@ TEST(CmdRender, BadFpsIsASetupError) {
   EXPECT_EQ(r.err, "--fps: error: must be in (0, 1000] frames per second\n");
 }
 
+TEST(CmdRender, SameSeedGivesByteIdenticalFrames) {
+  const std::string dirs[2] = {test::temp_dir("cmd_render_seed_a"),
+                               test::temp_dir("cmd_render_seed_b")};
+  for (const auto& dir : dirs) {
+    const auto r = test::run_cli("render " + test::source_path("scenarios/step_13cm.yaml") +
+                                 " --out " + dir + " --fps 5 --duration 2 --size 160x120 --seed 7");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.out.find("10 frames"), std::string::npos) << r.out;
+  }
+  const auto names = files_in(dirs[0]);
+  ASSERT_EQ(names.size(), 10u);
+  EXPECT_EQ(files_in(dirs[1]), names);
+  for (const auto& name : names) {
+    EXPECT_EQ(test::read_file(dirs[0] + "/" + name), test::read_file(dirs[1] + "/" + name)) << name;
+  }
+}
+
+TEST(CmdRender, ProfileSplitsTheFrameTime) {
+  const auto r =
+      test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_profile") +
+                    " --fps 10 --duration 0.5 --size 64x48 --camera track --profile");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* line :
+       {"profile: 5 frames of 64x48, aa 1, per frame:", "  physics ", "  render ", "for the shadow",
+        "  read-back ", "  encode ", "hidden behind the next frames", "  wall "}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " in\n" << r.out;
+  }
+}
+
+TEST(CmdRender, NeedsAnOutDirOrAVideo) {
+  const auto r = test::run_cli("render " + stand() + " --duration 0.2");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--out: error: needs a directory, or --video F.mp4\n");
+}
+
+TEST(CmdRender, BadAaIsASetupError) {
+  const auto r =
+      test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_aa") + " --aa 4");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "--aa: error: must be 1 or 2, got 4\n");
+}
+
+TEST(CmdRender, SupersampledFramesHaveTheAskedSize) {
+  const std::string dir = test::temp_dir("cmd_render_aa2");
+  const auto r = test::run_cli("render " + stand() + " --out " + dir +
+                               " --fps 4 --duration 0.5 --size 80x60 --aa 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Image img = read_png(dir + "/frame_000001.png");
+  EXPECT_EQ(img.width, 80);
+  EXPECT_EQ(img.height, 60);
+}
+
+// frames straight into ffmpeg's stdin: a video, and no png anywhere
+TEST(CmdRender, VideoIsPipedWithoutPngs) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg";
+  const std::string dir = test::temp_dir("cmd_render_pipe");
+  const auto r = test::run_cli("render " + stand() + " --video " + dir +
+                               "/v.mp4 --fps 10 --duration 1 --size 65x49");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("10 frames into " + dir + "/v.mp4"), std::string::npos) << r.out;
+  EXPECT_EQ(files_in(dir), std::set<std::string>{"v.mp4"});
+  EXPECT_GT(fs::file_size(dir + "/v.mp4"), 1000u);
+}
+
+TEST(CmdRender, AVideoFfmpegCannotWriteIsAnError) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg";
+  const auto r =
+      test::run_cli("render " + stand() + " --video /nonexistent/v.mp4 --duration 1 --size 64x48");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/v.mp4: error: ffmpeg"), std::string::npos) << r.err;
+}
+
 TEST(CmdRender, VideoWithoutFfmpegSaysHowToGetIt) {
   const char* old_path = std::getenv("PATH");
   const std::string saved = old_path ? old_path : "";

@@ -9,6 +9,7 @@
 #include "amosclimb/model/urdf_loader.hpp"
 #include "amosclimb/world/world.hpp"
 #include "render/camera.hpp"
+#include "render/shadow.hpp"
 #include "test_paths.hpp"
 
 namespace amosclimb {
@@ -54,6 +55,27 @@ int count_part(const Image& img, double cx, double cy, int r, Part part, const P
       if (x >= 0 && y >= 0 && x < img.width && y < img.height && classify(img, x, y, p) == part)
         ++n;
     }
+  }
+  return n;
+}
+
+// summed rgb of a (2r+1)^2 window around (cx, cy)
+long brightness(const Image& img, double cx, double cy, int r) {
+  long sum = 0;
+  for (int y = static_cast<int>(cy) - r; y <= static_cast<int>(cy) + r; ++y) {
+    for (int x = static_cast<int>(cx) - r; x <= static_cast<int>(cx) + r; ++x) {
+      const std::uint8_t* px = &img.rgb[(static_cast<size_t>(y) * img.width + x) * 3];
+      sum += px[0] + px[1] + px[2];
+    }
+  }
+  return sum;
+}
+
+// how many pixels two images of one size differ in
+int differing_pixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (size_t i = 0; i < a.rgb.size(); i += 3) {
+    n += a.rgb[i] != b.rgb[i] || a.rgb[i + 1] != b.rgb[i + 1] || a.rgb[i + 2] != b.rgb[i + 2];
   }
   return n;
 }
@@ -222,6 +244,124 @@ TEST_F(RenderScene, EmptySceneIsSkyAndGround) {
   EXPECT_EQ(counts[Part::kObstacle], 0);
   EXPECT_GT(counts[Part::kSky], 0);
   EXPECT_GT(counts[Part::kGround], 0);
+}
+
+// seen from high behind: the trunk's shadow along the sunlight on the ground, beside it not
+TEST_F(RenderScene, TheGroundUnderTheTrunkIsInItsShadow) {
+  CameraConfig c = camera(CameraConfig::kChase);
+  c.elevation_deg = 70.0;
+  Renderer lit(*model_, c);
+  ShadingConfig no_shadows;
+  no_shadows.shadows = false;
+  Renderer unlit(*model_, c, no_shadows);
+  const Image img = lit.render(world_->geoms(), focus_, "");
+  const Image plain = unlit.render(world_->geoms(), focus_, "");
+  // a point of the trunk's axis behind the middle legs, whose shadows lie elsewhere
+  Vec3 trunk = focus_;
+  for (const GeomView& g : world_->geoms()) {
+    if (g.link == model_->link_index("trunk_rear")) trunk = g.pose.position - Vec3(0.12, 0, 0);
+  }
+  const Vec3 sun = render::sun_direction();
+  const Vec3 under = trunk - sun * (trunk.z() / sun.z());
+  const Vec3 beside = Vec3(trunk.x(), trunk.y() - 0.5, 0.0);
+  const render::CameraView view = render::camera_view(c, focus_);
+  double ux = 0, uy = 0, bx = 0, by = 0;
+  ASSERT_TRUE(render::project_to_pixel(c, view, under, ux, uy));
+  ASSERT_TRUE(render::project_to_pixel(c, view, beside, bx, by));
+  EXPECT_EQ(count_part(img, ux, uy, 2, Part::kGround, lit.palette()), 25) << ux << "," << uy;
+  EXPECT_LT(brightness(img, ux, uy, 2), 0.6 * brightness(plain, ux, uy, 2));
+  EXPECT_LT(brightness(img, ux, uy, 2), brightness(img, bx, by, 2));
+  EXPECT_NEAR(brightness(img, bx, by, 2), brightness(plain, bx, by, 2), 25);
+}
+
+TEST_F(RenderScene, ShadowsStayOffTheSky) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  const Image img = r.render(world_->geoms(), focus_, "");
+  EXPECT_EQ(count_part(img, 160, 3, 2, Part::kSky, r.palette()), 25);
+  EXPECT_GT(r.last_times().draw_s, 0.0);
+  EXPECT_GT(r.last_times().shadow_s, 0.0);
+}
+
+// each shape kind alone in front of the camera changes the picture
+TEST_F(RenderScene, EveryShapeTypeRenders) {
+  const CameraConfig c = camera(CameraConfig::kChase);
+  Renderer r(*model_, c);
+  const Image empty = r.render({}, focus_, "");
+  for (ShapeType type : {ShapeType::kBox, ShapeType::kCapsule, ShapeType::kSphere}) {
+    for (int link : {-1, 0}) {
+      GeomView g;
+      g.type = type;
+      g.size = Vec3(0.1, 0.1, 0.1);
+      g.radius = 0.05;
+      g.length = 0.1;
+      g.pose = Pose{focus_, Quat::Identity()};
+      g.link = link;
+      const Image img = r.render({g}, focus_, "");
+      EXPECT_GT(differing_pixels(img, empty), 200) << "type " << static_cast<int>(type);
+    }
+  }
+}
+
+// a 2 m x 2 m hill ahead of the robot: the terrain changes the picture of the flat ground
+TEST_F(RenderScene, AHeightfieldRenders) {
+  const CameraConfig c = camera(CameraConfig::kChase);
+  Renderer r(*model_, c);
+  const Image flat = r.render(world_->geoms(), focus_, "");
+  HeightfieldView hill;
+  hill.origin = Vec3(0.2, -1.0, 0.0);
+  hill.cell_m = 0.1;
+  hill.nx = 21;
+  hill.ny = 21;
+  for (int iy = 0; iy < hill.ny; ++iy) {
+    for (int ix = 0; ix < hill.nx; ++ix) {
+      const double dx = (ix - 10) * 0.1, dy = (iy - 10) * 0.1;
+      hill.heights.push_back(0.3 * std::exp(-(dx * dx + dy * dy) / 0.2));
+    }
+  }
+  r.set_heightfields({hill});
+  const Image hilly = r.render(world_->geoms(), focus_, "");
+  EXPECT_GT(differing_pixels(flat, hilly), 2000);
+  // cleared again, the flat picture comes back
+  r.set_heightfields({});
+  EXPECT_TRUE(r.render(world_->geoms(), focus_, "").rgb == flat.rgb);
+}
+
+TEST_F(RenderScene, AMalformedHeightfieldIsAnError) {
+  Renderer r(*model_, camera(CameraConfig::kSide));
+  HeightfieldView bad;
+  bad.nx = 3;
+  bad.ny = 2;
+  bad.heights = {0, 0, 0, 0, 0};
+  try {
+    r.set_heightfields({bad});
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "render: error: heightfield 0: 5 heights for nx * ny = 6");
+  }
+}
+
+TEST_F(RenderScene, SupersampledImageHasTheCameraSizeAndRepeats) {
+  ShadingConfig aa;
+  aa.supersample = 2;
+  Renderer r(*model_, camera(CameraConfig::kSide), aa);
+  Renderer single(*model_, camera(CameraConfig::kSide));
+  const Image a = r.render(world_->geoms(), focus_, "");
+  const Image b = r.render(world_->geoms(), focus_, "");
+  EXPECT_EQ(a.width, 320);
+  EXPECT_EQ(a.height, 240);
+  EXPECT_TRUE(a.rgb == b.rgb);
+  EXPECT_FALSE(a.rgb == single.render(world_->geoms(), focus_, "").rgb);
+}
+
+TEST_F(RenderScene, RejectsABadSupersample) {
+  ShadingConfig aa;
+  aa.supersample = 3;
+  try {
+    Renderer r(*model_, camera(CameraConfig::kSide), aa);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "render: error: supersample must be 1 or 2, got 3");
+  }
 }
 
 TEST_F(RenderScene, RejectsATinyImage) {
