@@ -33,8 +33,8 @@ struct CapsuleDetail {
   int slices, stacks;
   double max_radius_px;
 };
-constexpr std::array<CapsuleDetail, 3> kCapsuleDetails = {
-    {{8, 2, 6.0}, {12, 3, 16.0}, {20, 5, 1e30}}};
+constexpr std::array<CapsuleDetail, 4> kCapsuleDetails = {
+    {{6, 1, 4.0}, {10, 2, 10.0}, {16, 3, 24.0}, {24, 5, 1e30}}};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -367,6 +367,8 @@ void Renderer::Impl::draw_light_map(const Frame& f) const {
   glUniform1f(light_program.caster, 0.0f);
   draw_ground(u, f.focus);
   draw_heightfields(u);
+  // a closed shape's back faces lie behind its front ones: culled, min blending loses nothing
+  glEnable(GL_CULL_FACE);
   for (const GeomView& g : f.geoms) {
     if (g.link < 0) draw_shape(u, g, detail);
   }
@@ -374,6 +376,7 @@ void Renderer::Impl::draw_light_map(const Frame& f) const {
   for (const GeomView& g : f.geoms) {
     if (g.link >= 0) draw_shape(u, g, detail);
   }
+  glDisable(GL_CULL_FACE);
   glBlendEquation(GL_FUNC_ADD);
   glDisable(GL_BLEND);
   glEnable(GL_DEPTH_TEST);
