@@ -89,7 +89,6 @@ LightFrame fit_light_frame(const std::vector<GeomView>& geoms, double lowest_z, 
   l.right = sun.cross(Vec3::UnitZ()).normalized();
   l.up = l.right.cross(-sun);
   l.half_size_m = radius + margin_m;
-  l.top_z = centre.z() + radius;
   // the far plane beyond the lowest receiver under every corner
   for (const Vec3& p : corners_at(l, lowest_z)) {
     l.depth_m = std::max(l.depth_m, (l.eye - p).dot(sun) + margin_m);
@@ -100,20 +99,31 @@ LightFrame fit_light_frame(const std::vector<GeomView>& geoms, double lowest_z, 
   return l;
 }
 
-PixelRect shadow_rect(const LightFrame& light, double lowest_z, const CameraConfig& camera,
-                      const CameraView& view) {
+// each robot shape's bounding sphere, padded by the blur, swept along the sunlight from where
+// it is down to lowest_z: the box corners of both ends, projected
+PixelRect shadow_rect(const std::vector<GeomView>& geoms, double lowest_z, double blur_m,
+                      const CameraConfig& camera, const CameraView& view) {
   const PixelRect whole{0, 0, camera.width, camera.height};
+  const Vec3 sun = sun_direction();
   double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
-  for (double z : {lowest_z, light.top_z}) {
-    for (const Vec3& p : corners_at(light, z)) {
-      double px = 0, py = 0;
-      if (!project_to_pixel(camera, view, p, px, py)) return whole;
-      x0 = std::min(x0, px);
-      x1 = std::max(x1, px);
-      y0 = std::min(y0, py);
-      y1 = std::max(y1, py);
+  bool any = false;
+  for (const GeomView& g : geoms) {
+    if (g.link < 0) continue;
+    const Vec3& top = g.pose.position;
+    const double r = extent(g) + 2 * blur_m;
+    for (const Vec3& end : {top, Vec3(top - sun * ((top.z() - lowest_z) / sun.z()))}) {
+      for (int corner = 0; corner < 8; ++corner) {
+        const Vec3 p =
+            end + r * Vec3(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
+        double px = 0, py = 0;
+        if (!project_to_pixel(camera, view, p, px, py)) return whole;
+        x0 = std::min(x0, px), x1 = std::max(x1, px);
+        y0 = std::min(y0, py), y1 = std::max(y1, py);
+        any = true;
+      }
     }
   }
+  if (!any) return PixelRect{};
   // rows from the top turned into gl's rows from the bottom, two pixels of slack
   const auto clamp = [](double v, int hi) {
     return static_cast<int>(std::max(0.0, std::min(v, static_cast<double>(hi))));

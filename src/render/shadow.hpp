@@ -25,7 +25,6 @@ struct LightFrame {
   Vec3 right = Vec3::Zero(), up = Vec3::Zero();  // the map's axes, across the light
   double half_size_m = 0.0;  // the map spans +-half_size_m along right and up [m]
   double depth_m = 0.0;      // eye (near plane) to far plane [m]
-  double top_z = 0.0;        // top of the robot's bounding sphere: nothing above is shaded [m]
 };
 
 // lowest_z: the lowest surface the shadow can fall on [m]; margin_m: room around the robot
@@ -37,10 +36,11 @@ struct PixelRect {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
-// the pixels where surfaces between lowest_z and the robot's top can lie in its shadow (the
-// light map's prism seen by the camera); the whole image when the prism reaches behind the eye
-PixelRect shadow_rect(const LightFrame& light, double lowest_z, const CameraConfig& camera,
-                      const CameraView& view);
+// the pixels where the robot's shadow can fall on a surface above lowest_z: each robot shape's
+// bounding sphere (padded by the blur, blur_m) swept along the sunlight down to lowest_z, seen
+// by the camera; the whole image when some of it lies behind the eye
+PixelRect shadow_rect(const std::vector<GeomView>& geoms, double lowest_z, double blur_m,
+                      const CameraConfig& camera, const CameraView& view);
 
 // the parts of `whole` outside `inside` as up to four rectangles
 std::vector<PixelRect> rects_around(const PixelRect& inside, const PixelRect& whole);

@@ -42,7 +42,6 @@ TEST(Shadow, LightFrameHoldsTheRobotAndTheGroundUnderIt) {
       EXPECT_LT(std::abs(q.z()), 1.0) << p.transpose();
     }
   }
-  EXPECT_GE(l.top_z, 0.25);  // the top ball's top, or above
 }
 
 TEST(Shadow, SunlightIsOneUnlessTheRobotIsNearerTheSun) {
@@ -87,9 +86,8 @@ TEST(Shadow, RectOnScreenHoldsTheShadowPoint) {
   c.width = 320;
   c.height = 240;
   const std::vector<GeomView> robot = {ball(Vec3(0, 0, 0.2), 0.05, 0)};
-  const LightFrame l = fit_light_frame(robot, 0.0, 0.02);
   const CameraView view = camera_view(c, Vec3(0, 0, 0.2));
-  const PixelRect r = shadow_rect(l, 0.0, c, view);
+  const PixelRect r = shadow_rect(robot, 0.0, 0.01, c, view);
   const Vec3 sun = sun_direction();
   double x = 0, y = 0;
   ASSERT_TRUE(project_to_pixel(c, view, Vec3(0, 0, 0.2) - sun * (0.2 / sun.z()), x, y));

@@ -264,7 +264,8 @@ void Renderer::Impl::draw_scene(const Frame& f) const {
   const render::PixelRect whole{0, 0, camera.width, camera.height};
   glEnable(GL_SCISSOR_TEST);
   if (f.light.valid) {
-    const render::PixelRect inside = render::shadow_rect(f.light, lowest_z, camera, f.view);
+    const render::PixelRect inside =
+        render::shadow_rect(f.geoms, lowest_z, shading.shadow_blur_m, camera, f.view);
     draw_receivers(plain, render::rects_around(inside, whole), f);
     draw_receivers(shadowed, {inside}, f);
   } else {
