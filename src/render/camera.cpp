@@ -1,6 +1,7 @@
 // camera placement: side, track, chase and front views around the trunk.
 #include "camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace amosclimb::render {
@@ -86,6 +87,28 @@ bool project_to_pixel(const CameraConfig& c, const CameraView& v, const Vec3& po
   px = (x + 1.0) * 0.5 * c.width;
   py = (1.0 - y) * 0.5 * c.height;
   return true;
+}
+
+PixelRect pixel_bounds(const CameraConfig& c, const CameraView& v,
+                       const std::vector<Vec3>& points) {
+  if (points.empty()) return PixelRect{};
+  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
+  for (const Vec3& p : points) {
+    double px = 0, py = 0;
+    if (!project_to_pixel(c, v, p, px, py)) return PixelRect{0, 0, c.width, c.height};
+    x0 = std::min(x0, px), x1 = std::max(x1, px);
+    y0 = std::min(y0, py), y1 = std::max(y1, py);
+  }
+  // rows from the top turned into gl's rows from the bottom
+  const auto clamp = [](double value, int hi) {
+    return static_cast<int>(std::max(0.0, std::min(value, static_cast<double>(hi))));
+  };
+  PixelRect r;
+  r.x = clamp(std::floor(x0) - 2, c.width);
+  r.y = clamp(c.height - std::ceil(y1) - 2, c.height);
+  r.width = clamp(std::ceil(x1) + 2, c.width) - r.x;
+  r.height = clamp(c.height - std::floor(y0) + 2, c.height) - r.y;
+  return r;
 }
 
 }  // namespace amosclimb::render

@@ -1,6 +1,7 @@
 #pragma once
 // camera placement and projection as plain matrices (the renderer hands them to gl).
 #include <Eigen/Core>
+#include <vector>
 
 #include "amosclimb/core/vec.hpp"
 #include "amosclimb/render/renderer.hpp"
@@ -24,5 +25,15 @@ Eigen::Matrix4d projection_matrix(const CameraConfig& config);
 // pixel of a world point, origin top-left; false when behind the eye
 bool project_to_pixel(const CameraConfig& config, const CameraView& view, const Vec3& point,
                       double& px, double& py);
+
+// pixels in gl's convention (origin bottom left)
+struct PixelRect {
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+// the pixels around the points' images, two of slack, clipped to the image; the whole image
+// when a point lies behind the eye, none without points
+PixelRect pixel_bounds(const CameraConfig& config, const CameraView& view,
+                       const std::vector<Vec3>& points);
 
 }  // namespace amosclimb::render

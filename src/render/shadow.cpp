@@ -100,40 +100,21 @@ LightFrame fit_light_frame(const std::vector<GeomView>& geoms, double lowest_z, 
 }
 
 // each robot shape's bounding sphere, padded by the blur, swept along the sunlight from where
-// it is down to lowest_z: the box corners of both ends, projected
+// it is down to lowest_z: the box corners of both ends
 PixelRect shadow_rect(const std::vector<GeomView>& geoms, double lowest_z, double blur_m,
                       const CameraConfig& camera, const CameraView& view) {
-  const PixelRect whole{0, 0, camera.width, camera.height};
   const Vec3 sun = sun_direction();
-  double x0 = 1e30, x1 = -1e30, y0 = 1e30, y1 = -1e30;
-  bool any = false;
+  std::vector<Vec3> corners;
   for (const GeomView& g : geoms) {
     if (g.link < 0) continue;
     const Vec3& top = g.pose.position;
     const double r = extent(g) + 2 * blur_m;
     for (const Vec3& end : {top, Vec3(top - sun * ((top.z() - lowest_z) / sun.z()))}) {
-      for (int corner = 0; corner < 8; ++corner) {
-        const Vec3 p =
-            end + r * Vec3(corner & 1 ? 1 : -1, corner & 2 ? 1 : -1, corner & 4 ? 1 : -1);
-        double px = 0, py = 0;
-        if (!project_to_pixel(camera, view, p, px, py)) return whole;
-        x0 = std::min(x0, px), x1 = std::max(x1, px);
-        y0 = std::min(y0, py), y1 = std::max(y1, py);
-        any = true;
-      }
+      for (int k = 0; k < 8; ++k)
+        corners.push_back(end + r * Vec3(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1));
     }
   }
-  if (!any) return PixelRect{};
-  // rows from the top turned into gl's rows from the bottom, two pixels of slack
-  const auto clamp = [](double v, int hi) {
-    return static_cast<int>(std::max(0.0, std::min(v, static_cast<double>(hi))));
-  };
-  PixelRect r;
-  r.x = clamp(std::floor(x0) - 2, camera.width);
-  r.y = clamp(camera.height - std::ceil(y1) - 2, camera.height);
-  r.width = clamp(std::ceil(x1) + 2, camera.width) - r.x;
-  r.height = clamp(camera.height - std::floor(y0) + 2, camera.height) - r.y;
-  return r;
+  return pixel_bounds(camera, view, corners);
 }
 
 std::vector<PixelRect> rects_around(const PixelRect& in, const PixelRect& whole) {

@@ -31,11 +31,6 @@ struct LightFrame {
 // for the blur [m]
 LightFrame fit_light_frame(const std::vector<GeomView>& geoms, double lowest_z, double margin_m);
 
-// pixels in gl's convention (origin bottom left)
-struct PixelRect {
-  int x = 0, y = 0, width = 0, height = 0;
-};
-
 // the pixels where the robot's shadow can fall on a surface above lowest_z: each robot shape's
 // bounding sphere (padded by the blur, blur_m) swept along the sunlight down to lowest_z, seen
 // by the camera; the whole image when some of it lies behind the eye

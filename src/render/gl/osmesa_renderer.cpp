@@ -323,6 +323,15 @@ void Renderer::Impl::draw_cut_caps(const Frame& f) const {
   const auto& u = shape.shape;
   use_surface(shape, f);
   clip_below_y(u, f.cut_y);
+  // only the cap's pixels need the parity
+  std::vector<Vec3> corners;
+  for (double x : {lo.x(), hi.x()}) {
+    for (double z : {lo.z(), hi.z()}) corners.emplace_back(x, f.cut_y, z);
+  }
+  const render::PixelRect r = render::pixel_bounds(camera, f.view, corners);
+  const int s = shading.supersample;
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(r.x * s, r.y * s, r.width * s, r.height * s);
   // parity of the crossings into the stencil, nothing drawn
   glClear(GL_STENCIL_BUFFER_BIT);
   glEnable(GL_STENCIL_TEST);
@@ -347,6 +356,7 @@ void Renderer::Impl::draw_cut_caps(const Frame& f) const {
   gl::set_shape(u, cap, Vec3(hi.x() - lo.x(), hi.z() - lo.z(), 1.0), 0.0);
   quad.draw();
   glDisable(GL_STENCIL_TEST);
+  glDisable(GL_SCISSOR_TEST);
 }
 
 // seen from the sun: receivers, then the robot, their depths kept apart by min blending; read
