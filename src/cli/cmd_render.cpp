@@ -1,5 +1,6 @@
-// amosclimb render SCENARIO.yaml --out DIR: one trial rendered off-screen to numbered png
-// frames, optionally joined into a video by ffmpeg.
+// amosclimb render SCENARIO.yaml --out DIR | --video F.mp4: one trial rendered off-screen to
+// numbered png frames and/or piped into ffmpeg as raw frames.
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -7,7 +8,6 @@
 #include <memory>
 #include <optional>
 #include <regex>
-#include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/trial.hpp"
@@ -33,13 +33,21 @@ struct RenderOptions {
   std::string size = "1280x720";
   std::string camera = "side";
   double fov_deg = 45.0;  // vertical field of view
+  int aa = 1;             // supersampling: each pixel the mean of aa x aa samples
   std::string seed = "1";
   std::optional<double> height;    // [m]
   std::optional<double> duration;  // [s]
   std::vector<std::string> sets;
   std::string video;
   bool overlay = true;
+  bool profile = false;
 };
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 [[noreturn]] void fail(const std::string& option, const std::string& message) {
   throw Error(option + ": error: " + message);
@@ -60,9 +68,10 @@ void parse_size(const std::string& text, CameraConfig& camera) {
 
 CameraConfig::Kind parse_camera(const std::string& name) {
   if (name == "side") return CameraConfig::kSide;
+  if (name == "track") return CameraConfig::kTrack;
   if (name == "chase") return CameraConfig::kChase;
   if (name == "front") return CameraConfig::kFront;
-  fail("--camera", "expected side, chase or front, got '" + name + "'");
+  fail("--camera", "expected side, track, chase or front, got '" + name + "'");
 }
 
 // frames of an earlier run would otherwise join the video
@@ -73,25 +82,34 @@ void remove_old_frames(const std::string& dir) {
   }
 }
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
 bool have_ffmpeg() {
   return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
 }
 
-void make_video(const RenderOptions& o) {
-  std::ostringstream cmd;
-  cmd << "ffmpeg -y -loglevel error -framerate " << o.fps << " -i "
-      << shell_quote((fs::path(o.out) / "frame_%06d.png").string()) << " -pix_fmt yuv420p "
-      << shell_quote(o.video);
-  const int status = std::system(cmd.str().c_str());
-  if (status != 0)
-    throw Error("--video: error: ffmpeg failed making " + o.video + " (status " +
-                std::to_string(status) + ")");
+// the split of a frame's wall time; physics is the trial's time outside the frame hook
+void print_profile(const FrameProfile& p, const CameraConfig& camera, int aa, double physics_s,
+                   double wall_s) {
+  const double n = p.frames > 0 ? static_cast<double>(p.frames) : 1.0;
+  const auto line = [&](const char* name, double seconds, const std::string& note = "") {
+    char text[96];
+    std::snprintf(text, sizeof text, "  %-10s %7.2f ms", name, 1e3 * seconds / n);
+    std::cout << text << note << "\n";
+  };
+  std::cout << "profile: " << p.frames << " frames of " << camera.width << "x" << camera.height
+            << ", aa " << aa << ", per frame:\n";
+  line("physics", physics_s);
+  char shadow[64];
+  std::snprintf(shadow, sizeof shadow, ", of it %.2f ms for the shadow", 1e3 * p.shadow_s / n);
+  line("render", p.render_s, shadow);
+  line("read-back", p.readback_s);
+  line("overlay", p.overlay_s);
+  char hidden[96];
+  std::snprintf(hidden, sizeof hidden, ", %.2f ms of it hidden behind the next frames",
+                1e3 * (p.encode_s - p.encode_wait_s) / n);
+  line("encode", p.encode_s, hidden);
+  char total[64];
+  std::snprintf(total, sizeof total, " (%.2f s for all frames)", wall_s);
+  line("wall", wall_s, total);
 }
 
 int run(const RenderOptions& o) {
@@ -119,31 +137,44 @@ int run(const RenderOptions& o) {
   const Scenario scenario = load_scenario(scenario_path, sets);
   const RobotModel model = load_urdf(scenario.robot.urdf);
 
-  std::error_code ec;
-  fs::create_directories(o.out, ec);
-  if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
-  remove_old_frames(o.out);
+  if (!o.out.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.out, ec);
+    if (ec || !fs::is_directory(o.out)) fail("--out", "cannot make directory " + o.out);
+    remove_old_frames(o.out);
+  }
 
   FrameSinkConfig sink;
   sink.camera = camera;
+  sink.shading.supersample = o.aa;
   sink.out_dir = o.out;
+  sink.video_path = o.video;
+  sink.fps = o.fps;
   sink.name = scenario.name;
   sink.overlay = o.overlay;
   const auto frames = load_frame_sink(model, sink);
   TrialHooks hooks;
   hooks.frame_interval_s = 1.0 / o.fps;
-  hooks.on_frame = [&](const World& world) { frames->write(world); };
+  double frame_s = 0.0;  // wall time spent in the frame hook
+  hooks.on_frame = [&](const World& world) {
+    const auto start = Clock::now();
+    frames->write(world);
+    frame_s += seconds_since(start);
+  };
   const TrialResult r = run_trial(model, scenario, seed, hooks);
+  const auto finish_start = Clock::now();
   frames->finish(to_string(r.outcome));
+  const double finish_s = seconds_since(finish_start);
 
   std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
-            << " s (seed " << r.seed << "), " << frames->count() << " frames in " << o.out
-            << ", wall time " << r.wall_time_s << " s\n";
+            << " s (seed " << r.seed << "), " << frames->count() << " frames "
+            << (o.out.empty() ? "into " + o.video : "in " + o.out)
+            << (o.out.empty() || o.video.empty() ? "" : " and " + o.video) << ", wall time "
+            << r.wall_time_s << " s\n";
   if (!r.message.empty()) std::cout << "  " << r.message << "\n";
-  if (!o.video.empty()) {
-    make_video(o);
-    std::cout << "  video " << o.video << "\n";
-  }
+  if (o.profile)
+    print_profile(frames->profile(), camera, o.aa, r.wall_time_s - frame_s,
+                  r.wall_time_s + finish_s);
   return 0;
 }
 
@@ -160,21 +191,32 @@ Action add_render_command(CLI::App& app) {
   cmd->add_option("--from", o->from, "render a recorded trial of this sweep directory");
   cmd->add_option("--trial", o->trial, "the trial id to render (e.g. h0.130_t007)");
   cmd->add_option("--out", o->out,
-                  "directory for frame_000000.png, ...; old frames there are replaced")
-      ->required();
+                  "directory for frame_000000.png, ...; old frames there are replaced");
   cmd->add_option("--fps", o->fps, "frames per simulated second")->capture_default_str();
   cmd->add_option("--size", o->size, "image size WIDTHxHEIGHT [px]")->capture_default_str();
-  cmd->add_option("--camera", o->camera, "side, chase or front")->capture_default_str();
+  cmd->add_option("--camera", o->camera,
+                  "side (aimed ahead, wide steps cut open), track (trunk centred, fixed offset, "
+                  "nothing cut), chase or front")
+      ->capture_default_str();
   cmd->add_option("--fov", o->fov_deg, "vertical field of view [deg]")->capture_default_str();
+  cmd->add_option("--aa", o->aa,
+                  "anti-aliasing: 1 none, 2 each pixel the mean of 2x2 samples (about 4x the "
+                  "render time)")
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "trial seed")->capture_default_str();
   auto* h = cmd->add_option("--height", *height, "step height [m]");
   auto* d = cmd->add_option("--duration", *duration, "simulated time [s]");
   cmd->add_option("--set", o->sets, "override a scenario value: dotted.key=value")
       ->allow_extra_args(false);
-  cmd->add_option("--video", o->video, "also join the frames into this mp4 with ffmpeg");
+  cmd->add_option("--video", o->video,
+                  "pipe the raw frames into ffmpeg, which writes this mp4 (no pngs unless --out)");
   cmd->add_flag("--no-overlay", *no_overlay, "leave out the time and outcome text");
+  cmd->add_flag("--profile", o->profile,
+                "print where each frame's time goes: physics, render, read-back, encode");
   return [o, height, duration, h, d, no_overlay] {
     if (!(o->fps > 0 && o->fps <= 1000)) fail("--fps", "must be in (0, 1000] frames per second");
+    if (o->aa != 1 && o->aa != 2) fail("--aa", "must be 1 or 2, got " + std::to_string(o->aa));
+    if (o->out.empty() && o->video.empty()) fail("--out", "needs a directory, or --video F.mp4");
     if (h->count()) {
       if (!(*height > 0 && *height <= 1.0))
         fail("--height", "must be a positive number of metres, at most 1");

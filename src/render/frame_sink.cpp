@@ -1,13 +1,26 @@
-// renders each frame as the trial reaches it; the last one is kept to add the outcome later.
+// renders each frame as the trial reaches it and hands it to the writer thread, which writes
+// the png and/or feeds ffmpeg. the newest frame is held back one step, so that the last one
+// gets the outcome in its overlay.
 #include "amosclimb/render/frame_sink.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "amosclimb/render/png_writer.hpp"
+#include "frame_writer.hpp"
+#include "video_pipe.hpp"
 
 namespace amosclimb {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr int kQueuedFrames = 2;  // rendered frames waiting for the writer
+
+double seconds_since(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
 
 std::string frame_path(const std::string& dir, long index) {
   char name[32];
@@ -21,43 +34,83 @@ std::string time_text(const std::string& name, double t) {
   return name + text;
 }
 
-class PngFrameSink : public FrameSink {
+struct HeldFrame {
+  Image image;
+  double time = 0.0;  // simulated [s]
+  long index = 0;
+};
+
+std::unique_ptr<render::VideoPipe> open_video(const FrameSinkConfig& c) {
+  if (c.video_path.empty()) return nullptr;
+  return std::make_unique<render::VideoPipe>(c.video_path, c.camera.width, c.camera.height, c.fps);
+}
+
+class RenderedFrameSink : public FrameSink {
  public:
-  PngFrameSink(const RobotModel& model, const FrameSinkConfig& c)
-      : renderer_(model, c.camera),
+  RenderedFrameSink(const RobotModel& model, const FrameSinkConfig& c)
+      : renderer_(model, c.camera, c.shading),
         config_(c),
-        trunk_(std::max(model.link_index("trunk_rear"), 0)) {}
+        trunk_(std::max(model.link_index("trunk_rear"), 0)),
+        video_(open_video(c)),
+        writer_([this](const Image& image, long index) { output(image, index); }, kQueuedFrames) {}
 
   void write(const World& world) override {
-    last_ = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
-    last_time_ = world.time();
-    Image shown = last_;
-    if (config_.overlay)
-      draw_overlay(shown, time_text(config_.name, last_time_), renderer_.palette());
-    write_png(shown, frame_path(config_.out_dir, count_++));
+    Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
+    profile_.render_s += renderer_.last_times().draw_s;
+    profile_.shadow_s += renderer_.last_times().shadow_s;
+    profile_.readback_s += renderer_.last_times().readback_s;
+    // the overlay and the hand-over, less the wait for room in the queue (counted apart)
+    const auto start = Clock::now();
+    const double waited = writer_.wait_s();
+    if (held_) send(std::move(*held_), "");
+    held_ = HeldFrame{std::move(image), world.time(), count_++};
+    profile_.overlay_s += seconds_since(start) - (writer_.wait_s() - waited);
+    ++profile_.frames;
   }
 
   void finish(const std::string& outcome) override {
-    if (count_ == 0 || !config_.overlay) return;
-    draw_overlay(last_, time_text(config_.name, last_time_) + "  " + outcome, renderer_.palette());
-    write_png(last_, frame_path(config_.out_dir, count_ - 1));
+    if (held_) send(std::move(*held_), "  " + outcome);
+    held_.reset();
+    writer_.finish();
+    if (video_) video_->close();
   }
 
   long count() const override { return count_; }
 
+  FrameProfile profile() const override {
+    FrameProfile p = profile_;
+    p.encode_s = writer_.encode_s();
+    p.encode_wait_s = writer_.wait_s();
+    return p;
+  }
+
  private:
+  // on the writer thread
+  void output(const Image& image, long index) {
+    if (!config_.out_dir.empty()) write_png(image, frame_path(config_.out_dir, index));
+    if (video_) video_->write(image);
+  }
+
+  void send(HeldFrame frame, const std::string& tail) {
+    if (config_.overlay)
+      draw_overlay(frame.image, time_text(config_.name, frame.time) + tail, renderer_.palette());
+    writer_.push(std::move(frame.image), frame.index);
+  }
+
   Renderer renderer_;
   FrameSinkConfig config_;
   int trunk_;
-  Image last_;
-  double last_time_ = 0.0;
+  std::optional<HeldFrame> held_;
   long count_ = 0;
+  FrameProfile profile_;
+  std::unique_ptr<render::VideoPipe> video_;
+  render::FrameWriter writer_;  // last: its thread stops before the rest goes
 };
 
 }  // namespace
 
 std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameSinkConfig& config) {
-  return std::make_unique<PngFrameSink>(model, config);
+  return std::make_unique<RenderedFrameSink>(model, config);
 }
 
 }  // namespace amosclimb

@@ -10,9 +10,12 @@
 
 namespace amosclimb {
 
-// where the camera sits relative to the focus (the trunk position)
+// where the camera sits relative to the focus (the trunk position). side and track both look
+// along +y from the robot's right: side aims a little ahead of the trunk and cuts wide
+// obstacles open beside it to show the step's profile; track keeps the trunk in the image
+// centre from a fixed offset and draws everything whole
 struct CameraConfig {
-  enum Kind { kSide, kChase, kFront };
+  enum Kind { kSide, kChase, kFront, kTrack };
   Kind kind = kSide;
   int width = 1280;              // [px]
   int height = 720;              // [px]
@@ -22,10 +25,29 @@ struct CameraConfig {
   double side_distance_m = 1.6;  // side: eye to target [m]
   double side_cut_m = 0.4;       // side: obstacles cut open this far on the camera's side of the
                             // focus, so a wide step shows its profile; <= 0 keeps them whole [m]
-  double side_elevation_deg = 5.0;  // side: a little from above [deg]
-  double lead_m = 0.25;             // side: look this far ahead of the focus along +x [m]
-  double near_m = 0.05;             // clip planes [m]
+  double side_elevation_deg = 5.0;    // side: a little from above [deg]
+  double lead_m = 0.25;               // side: look this far ahead of the focus along +x [m]
+  double track_distance_m = 2.0;      // track: eye to focus, beyond a 3 m wide step's edge [m]
+  double track_elevation_deg = 10.0;  // track: eye above the focus, seen from it [deg]
+  double near_m = 0.05;               // clip planes [m]
   double far_m = 60.0;
+};
+
+// how the picture is made, apart from where it is seen from
+struct ShadingConfig {
+  int supersample = 1;           // anti-aliasing: each pixel the mean of n x n samples, 1 or 2
+  bool shadows = true;           // the robot's soft shadow from the sun
+  double shadow_blur_m = 0.012;  // about half the width of the shadow's soft edge [m]
+  int shadow_map_px = 128;       // side of the square light map around the robot [px]
+};
+
+// a grid of heights drawn as terrain, checkered like the ground
+struct HeightfieldView {
+  Vec3 origin = Vec3::Zero();   // world position of sample (0, 0) at height 0 [m]
+  double cell_m = 0.1;          // sample spacing along x and y [m]
+  int nx = 0;                   // samples along x, at least 2
+  int ny = 0;                   // samples along y, at least 2
+  std::vector<double> heights;  // nx * ny, heights[iy * nx + ix] above origin.z [m]
 };
 
 // a linear colour, each channel in [0, 1]
@@ -57,11 +79,19 @@ struct Image {
   std::vector<std::uint8_t> rgb;  // width * height * 3
 };
 
+// wall time of the last render, by stage [s]
+struct RenderTimes {
+  double draw_s = 0.0;      // drawing, until the gl work is done (the light map included)
+  double shadow_s = 0.0;    // of draw_s: the light map drawn, read, blurred and uploaded
+  double readback_s = 0.0;  // the gl buffer copied into the rgb image
+};
+
 // one off-screen gl context with its own framebuffer; not thread-safe, one per thread
 class Renderer {
  public:
-  // throws amosclimb::Error for a bad camera or when no context can be made
-  Renderer(const RobotModel& model, const CameraConfig& camera, const Palette& palette = {});
+  // throws amosclimb::Error for a bad camera or shading, or when no context can be made
+  Renderer(const RobotModel& model, const CameraConfig& camera, const ShadingConfig& shading = {},
+           const Palette& palette = {});
   ~Renderer();
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
@@ -71,8 +101,14 @@ class Renderer {
   Image render(const std::vector<GeomView>& geoms, const Vec3& focus,
                const std::string& overlay_text);
 
+  // terrain drawn in every later frame, shaded by the robot's shadow like the ground;
+  // replaces the earlier set; throws amosclimb::Error for a malformed grid
+  void set_heightfields(const std::vector<HeightfieldView>& fields);
+
   const CameraConfig& camera() const;
+  const ShadingConfig& shading() const;
   const Palette& palette() const;
+  const RenderTimes& last_times() const;
 
  private:
   struct Impl;
