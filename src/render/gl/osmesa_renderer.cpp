@@ -28,7 +28,7 @@ constexpr float kAmbient = 0.35f;     // light everywhere, fraction of the colou
 constexpr float kDiffuse = 0.65f;     // sun at normal incidence; sums to 1, never clips
 
 // capsule tessellations (slices, stacks per cap) and the largest radius each is drawn at:
-// llvmpipe pays about a microsecond per triangle, and most shapes are a few pixels wide
+// llvmpipe pays for every triangle (0.3-1 us measured), and most shapes are a few pixels wide
 struct CapsuleDetail {
   int slices, stacks;
   double max_radius_px;
@@ -116,10 +116,12 @@ struct Detail {
 
 // what one frame draws and from where
 struct Frame {
+  Frame(const std::vector<GeomView>& shapes, const Vec3& at, const render::CameraView& seen_from)
+      : geoms(shapes), focus(at), view(seen_from) {}
   const std::vector<GeomView>& geoms;
   Vec3 focus;
   render::CameraView view;
-  Eigen::Matrix4d view_projection;
+  Eigen::Matrix4d view_projection = Eigen::Matrix4d::Identity();
   Detail detail;
   bool cut = false;    // side view: obstacles cut open at cut_y
   double cut_y = 0.0;  // [m]
@@ -188,8 +190,7 @@ Renderer::Impl::Impl(const RobotModel& model, const CameraConfig& c, const Shadi
 }
 
 Frame Renderer::Impl::frame(const std::vector<GeomView>& geoms, const Vec3& focus) const {
-  Frame f{geoms, focus, render::camera_view(camera, focus), Eigen::Matrix4d::Identity(), {}, false,
-          0.0,   {}};
+  Frame f(geoms, focus, render::camera_view(camera, focus));
   f.view_projection = render::projection_matrix(camera) * render::view_matrix(f.view);
   f.detail.eye = f.view.eye;
   const double pi = 3.14159265358979323846;
