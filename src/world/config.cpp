@@ -14,4 +14,8 @@ const char* to_string(ServoModel m) {
   return m == ServoModel::kIdeal ? "ideal" : "torque_speed";
 }
 
+const char* to_string(FrictionSolve f) {
+  return f == FrictionSolve::kLcp ? "lcp" : "coulomb";
+}
+
 }  // namespace amosclimb

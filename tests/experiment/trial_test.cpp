@@ -42,10 +42,23 @@ TEST(Walk, WaveGaitWalksStraightForward) {
   const TrialResult r = run_trial(model(), scenario("walk_flat", {"duration=20"}), 1);
   EXPECT_EQ(r.outcome, Outcome::kCompleted);
   EXPECT_GT(r.mean_speed_mps, 0.012);  // about 2 cm/s
-  EXPECT_LT(r.lateral_drift_m, 0.1 * r.distance_m);
+  // feet held to coulomb slip sideways a little each stance: measured 10.1 % of the distance
+  // and -6.0 deg in 20 s (0.9 % and -5.3 deg with lcp friction)
+  EXPECT_LT(r.lateral_drift_m, 0.15 * r.distance_m);
   EXPECT_LT(std::abs(r.heading_change_deg), 10.0);
   EXPECT_FALSE(r.trunk_touched_ground);
   EXPECT_LE(r.max_torque_ratio, 1.0 + kTorqueTolerance);
+}
+
+// coulomb (the default) re-solves a step until every contact's friction is within mu x its
+// normal force; ode's dantzig bounds alone (lcp) let walking feet push sideways far harder
+TEST(Walk, FeetStayInsideTheFrictionCone) {
+  const TrialResult held = run_trial(model(), scenario("walk_flat", {"duration=15"}), 3);
+  EXPECT_LE(held.foot_friction_max, 1.0 * 1.05);  // mu 1.0 on the ground, the solve's 2 % slack
+  EXPECT_GT(held.mean_speed_mps, 0.012);          // and it still walks
+  const TrialResult lcp = run_trial(
+      model(), scenario("walk_flat", {"duration=15", "world.contact.friction_solve=lcp"}), 3);
+  EXPECT_GT(lcp.foot_friction_max, 2.0);
 }
 
 TEST(Walk, BackwardWalksBackward) {

@@ -12,12 +12,20 @@ enum class StepMethod { kWorldStep, kQuickStep };
 // which physics engine steps the world (README "Two engines")
 enum class Engine { kOde, kMujoco };
 
+// how ode bounds contact friction (README "Friction that holds the cone")
+enum class FrictionSolve {
+  kCoulomb,  // every contact's friction within mu x its own final normal force (re-solved)
+  kLcp,      // ode's dantzig bounds as they fall: mu x the normal force found mid-pivot
+};
+
 struct ContactConfig {
   double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
   double body_friction = 0.35;  // mu cap for the smooth trunk and leg shells on anything [-]
   double stiffness = 20000.0;   // contact spring per contact point [N/m]
   double damping = 200.0;       // contact damper per contact point [N s/m]
   int max_points = 4;           // contact points per geom pair
+  FrictionSolve solve = FrictionSolve::kCoulomb;
+  int solve_passes = 8;  // coulomb: at most this many solves of one step [-]
 };
 
 struct WorldConfig {
@@ -29,7 +37,8 @@ struct WorldConfig {
   double erp = 0.2;                  // joint error reduction per step [-]
   double cfm = 1e-6;                 // joint constraint force mixing [-]
   ContactConfig contact;
-  double mass_scale = 1.0;  // every link's mass and inertia times this [-] (scenario key scale.mass)
+  double mass_scale =
+      1.0;  // every link's mass and inertia times this [-] (scenario key scale.mass)
 };
 
 // a solid box on the ground (the steps and walls of a scenario)
@@ -64,5 +73,6 @@ struct ServoConfig {
 const char* to_string(StepMethod m);
 const char* to_string(Engine e);
 const char* to_string(ServoModel m);
+const char* to_string(FrictionSolve f);
 
 }  // namespace amosclimb

@@ -20,6 +20,10 @@ const std::vector<KeyDoc>& key_docs() {
       {"world.contact.stiffness", "N/m", "contact spring per contact point"},
       {"world.contact.damping", "N s/m", "contact damper per contact point"},
       {"world.contact.max_points", "-", "contact points per geom pair (1..8)"},
+      {"world.contact.friction_solve", "-",
+       "ode: coulomb (friction within mu x each contact's final normal force, re-solved) or lcp "
+       "(dantzig's bounds as they fall, exceeded when normals change; the old default)"},
+      {"world.contact.friction_passes", "-", "coulomb: at most this many solves of a step (2..32)"},
       {"world.step_obstacle.height", "m", "height of the climbing step"},
       {"world.step_obstacle.distance", "m", "x of the step's front face in the world"},
       {"world.step_obstacle.width", "m", "step extent across the walking direction"},

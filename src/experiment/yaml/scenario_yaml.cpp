@@ -22,6 +22,10 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
   c.damping = m.non_negative("damping", d.damping);
   c.max_points = m.integer("max_points", d.max_points);
   if (c.max_points < 1 || c.max_points > 8) m.fail("max_points", "must be 1..8");
+  const std::string solve = m.choice("friction_solve", to_string(d.solve), {"coulomb", "lcp"});
+  c.solve = solve == "lcp" ? FrictionSolve::kLcp : FrictionSolve::kCoulomb;
+  c.solve_passes = m.integer("friction_passes", d.solve_passes);
+  if (c.solve_passes < 2 || c.solve_passes > 32) m.fail("friction_passes", "must be 2..32");
   m.finish();
   return c;
 }

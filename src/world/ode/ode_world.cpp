@@ -1,6 +1,7 @@
 // the ode door: bodies, geoms, hinges with servos, contacts and rays for one trial.
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -16,7 +17,13 @@
 namespace amosclimb {
 namespace {
 
-constexpr int kMaxFeedback = 512;  // foot contact points with force feedback per step
+constexpr size_t kMaxContacts = 1024;     // contact points per step
+constexpr double kFrictionSlack = 0.02;   // coulomb: friction accepted up to mu x normal x 1.02
+constexpr double kFrictionSlackN = 0.01;  // ... plus this [N]
+// a re-solved point's friction box: along its last friction force and across it, as
+// fractions of mu x normal; the corners lie on the coulomb circle (0.98^2 + 0.2^2 = 1)
+constexpr double kAlong = 0.98;
+constexpr double kAcross = 0.198997487;
 
 // ode's own errors and failed internal checks would abort(): end with one line instead
 [[noreturn]] void ode_failure(int, const char* msg, va_list ap) {
@@ -53,11 +60,20 @@ struct GeomTag {
   bool ground = false;
 };
 
-struct FootFeedback {
-  int link = -1;
-  int shape = -1;
-  bool foot_is_body1 = true;
-  Vec3 normal = Vec3::Zero();
+// one contact point of a step: kept so the step can be solved again with tighter friction
+struct ContactPoint {
+  dContact contact{};
+  dBodyID body1 = nullptr, body2 = nullptr;
+  double mu = 0.0;                                         // coulomb coefficient of the pair [-]
+  double bound = std::numeric_limits<double>::infinity();  // friction force bound [N]
+  bool robot_is_1 = true;
+  Vec3 fdir = Vec3::UnitX();            // direction of the friction force found last [-]
+  int foot_link = -1, foot_shape = -1;  // a rubber foot's, whose forces are read out
+};
+
+// a body's state, to solve one step again
+struct BodyState {
+  dReal p[3], q[4], v[3], w[3];
 };
 
 class OdeWorld final : public WorldEngine {
@@ -83,9 +99,10 @@ class OdeWorld final : public WorldEngine {
   std::vector<dGeomID> env_geoms;
   std::vector<GeomTag> env_tags;
   std::vector<double> targets;
-  std::vector<dJointFeedback> foot_feedback;
-  std::vector<FootFeedback> foot_records;
-  std::vector<std::vector<double>> shape_force;       // [link][shape]
+  std::vector<ContactPoint> contacts;            // this step's contact points, in collision order
+  std::vector<dJointFeedback> contact_feedback;  // [contact]
+  std::vector<BodyState> saved;                  // [link] state before the step
+  std::vector<std::vector<double>> shape_force;  // [link][shape]
   std::vector<std::vector<double>> shape_tangential;  // [link][shape]
   std::vector<unsigned> contact_flags;
   double time_s = 0.0;
@@ -127,8 +144,8 @@ class OdeWorld final : public WorldEngine {
     dSpaceSetCleanup(env_space, 0);
     contact_group = dJointGroupCreate(0);
     ray = dCreateRay(nullptr, 1.0);
-    foot_feedback.resize(kMaxFeedback);
-    foot_records.resize(kMaxFeedback);
+    contacts.reserve(kMaxContacts);
+    contact_feedback.resize(kMaxContacts);
   }
 
   void create_environment() {
@@ -188,6 +205,7 @@ class OdeWorld final : public WorldEngine {
                          in(1, 2));
       dBodySetMass(b, &m);
       bodies.push_back(b);
+      saved.emplace_back();
       com_offsets.push_back(l.com);
       set_body_pose(static_cast<int>(i), zero[i]);
       shape_force[i].assign(l.shapes.size(), 0.0);
@@ -262,25 +280,109 @@ class OdeWorld final : public WorldEngine {
         env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
     const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
     const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
-    const bool senses = foot;
-    for (int i = 0; i < n; ++i) {
-      dContact contact{};
-      contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
-      contact.surface.mu = mu;
-      contact.surface.soft_erp = dt * k / (dt * k + c);
-      contact.surface.soft_cfm = 1.0 / (dt * k + c);
-      contact.geom = points[i];
-      dJointID cj = dJointCreateContact(world, contact_group, &contact);
-      dJointAttach(cj, dGeomGetBody(a), dGeomGetBody(b));
-      if (senses) record_feedback(cj, *robot, robot_is_1, to_vec(points[i].normal));
+    for (int i = 0; i < n && contacts.size() < kMaxContacts; ++i) {
+      ContactPoint p;
+      p.contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
+      p.contact.surface.mu = mu;
+      p.contact.surface.soft_erp = dt * k / (dt * k + c);
+      p.contact.surface.soft_cfm = 1.0 / (dt * k + c);
+      p.contact.geom = points[i];
+      p.body1 = dGeomGetBody(a);
+      p.body2 = dGeomGetBody(b);
+      p.mu = mu;
+      p.robot_is_1 = robot_is_1;
+      if (foot) {
+        p.foot_link = robot->link;
+        p.foot_shape = robot->shape;
+      }
+      contacts.push_back(p);
     }
   }
 
-  void record_feedback(dJointID cj, const GeomTag& robot, bool robot_is_1, const Vec3& normal) {
-    if (feedback_count >= kMaxFeedback) return;
-    dJointSetFeedback(cj, &foot_feedback[feedback_count]);
-    foot_records[feedback_count] = FootFeedback{robot.link, robot.shape, robot_is_1, normal};
-    ++feedback_count;
+  // one contact joint per point; from the second pass on, friction is a box of fixed force
+  // bounds turned to the point's friction force, inscribed in its coulomb circle
+  void make_contact_joints(bool fixed_bounds) {
+    dJointGroupEmpty(contact_group);
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      ContactPoint& p = contacts[i];
+      dContact c = p.contact;
+      if (fixed_bounds) {
+        c.surface.mode = dContactSoftERP | dContactSoftCFM | dContactMu2 | dContactFDir1;
+        c.surface.mu = kAlong * p.bound;
+        c.surface.mu2 = kAcross * p.bound;
+        std::copy_n(p.fdir.data(), 3, c.fdir1);
+      }
+      dJointID cj = dJointCreateContact(world, contact_group, &c);
+      dJointAttach(cj, p.body1, p.body2);
+      dJointSetFeedback(cj, &contact_feedback[i]);
+    }
+  }
+
+  // the robot's contact force of point i [N], world frame
+  Vec3 contact_force(size_t i) const {
+    const dJointFeedback& fb = contact_feedback[i];
+    return contacts[i].robot_is_1 ? to_vec(fb.f1) : to_vec(fb.f2);
+  }
+
+  // lowers each point's friction bound to mu x its normal force, turned to its friction
+  // force; true if a point's friction exceeded mu x its normal force
+  bool tighten_friction_bounds() {
+    bool exceeded = false;
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      ContactPoint& p = contacts[i];
+      const Vec3 n = to_vec(p.contact.geom.normal);
+      const Vec3 f = contact_force(i);
+      const double normal = std::abs(f.dot(n));
+      const Vec3 tangential = f - f.dot(n) * n;
+      const double allowed = p.mu * normal;
+      if (tangential.norm() > allowed * (1.0 + kFrictionSlack) + kFrictionSlackN) exceeded = true;
+      p.bound = std::min(p.bound, allowed);
+      if (tangential.norm() > 1e-9) p.fdir = tangential.normalized();
+    }
+    return exceeded;
+  }
+
+  void save_bodies() {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      BodyState& s = saved[i];
+      std::copy_n(dBodyGetPosition(bodies[i]), 3, s.p);
+      std::copy_n(dBodyGetQuaternion(bodies[i]), 4, s.q);
+      std::copy_n(dBodyGetLinearVel(bodies[i]), 3, s.v);
+      std::copy_n(dBodyGetAngularVel(bodies[i]), 3, s.w);
+    }
+  }
+
+  void restore_bodies() {
+    for (size_t i = 0; i < bodies.size(); ++i) {
+      const BodyState& s = saved[i];
+      dBodySetPosition(bodies[i], s.p[0], s.p[1], s.p[2]);
+      dBodySetQuaternion(bodies[i], s.q);
+      dBodySetLinearVel(bodies[i], s.v[0], s.v[1], s.v[2]);
+      dBodySetAngularVel(bodies[i], s.w[0], s.w[1], s.w[2]);
+    }
+  }
+
+  // dantzig fixes a friction row's bound from the normal force it sees when the row enters;
+  // later pivots change that normal. coulomb re-solves the step from the same state with each
+  // point's bound at mu x the normal force it got, never raising a bound, until all hold.
+  void solve_step() {
+    make_contact_joints(false);
+    if (config.step == StepMethod::kQuickStep) {
+      dWorldSetQuickStepNumIterations(world, config.quickstep_iterations);
+      dWorldQuickStep(world, config.dt);
+      return;
+    }
+    if (config.contact.solve == FrictionSolve::kCoulomb) save_bodies();
+    dWorldStep(world, config.dt);
+    ++solves;
+    if (config.contact.solve != FrictionSolve::kCoulomb) return;
+    for (int pass = 1; pass < config.contact.solve_passes; ++pass) {
+      if (!tighten_friction_bounds()) return;
+      restore_bodies();
+      make_contact_joints(true);
+      dWorldStep(world, config.dt);
+      ++solves;
+    }
   }
 
   void apply_servos() {
@@ -316,13 +418,14 @@ class OdeWorld final : public WorldEngine {
   void read_foot_forces() {
     for (auto& forces : shape_force) std::fill(forces.begin(), forces.end(), 0.0);
     for (auto& forces : shape_tangential) std::fill(forces.begin(), forces.end(), 0.0);
-    for (int i = 0; i < feedback_count; ++i) {
-      const auto& r = foot_records[i];
-      const dJointFeedback& fb = foot_feedback[i];
-      const Vec3 f = r.foot_is_body1 ? to_vec(fb.f1) : to_vec(fb.f2);
-      const double normal = f.dot(r.normal);
-      shape_force[r.link][r.shape] += std::abs(normal);
-      shape_tangential[r.link][r.shape] += (f - normal * r.normal).norm();
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      const ContactPoint& r = contacts[i];
+      if (r.foot_link < 0) continue;
+      const Vec3 f = contact_force(i);
+      const Vec3 n = to_vec(r.contact.geom.normal);
+      const double normal = f.dot(n);
+      shape_force[r.foot_link][r.foot_shape] += std::abs(normal);
+      shape_tangential[r.foot_link][r.foot_shape] += (f - normal * n).norm();
     }
   }
 
@@ -341,7 +444,7 @@ class OdeWorld final : public WorldEngine {
 
   StepStatus step() override {
     using clock = std::chrono::steady_clock;
-    feedback_count = 0;
+    contacts.clear();
     std::fill(contact_flags.begin(), contact_flags.end(), 0u);
     const auto t0 = clock::now();
     dSpaceCollide2(reinterpret_cast<dGeomID>(robot_space), reinterpret_cast<dGeomID>(env_space),
@@ -349,12 +452,7 @@ class OdeWorld final : public WorldEngine {
     const auto t1 = clock::now();
     apply_servos();
     remember_geometry();
-    if (config.step == StepMethod::kQuickStep) {
-      dWorldSetQuickStepNumIterations(world, config.quickstep_iterations);
-      dWorldQuickStep(world, config.dt);
-    } else {
-      dWorldStep(world, config.dt);
-    }
+    solve_step();
     const auto t2 = clock::now();
     collision_s += std::chrono::duration<double>(t1 - t0).count();
     solver_s += std::chrono::duration<double>(t2 - t1).count();
@@ -414,7 +512,7 @@ class OdeWorld final : public WorldEngine {
     return best;
   }
 
-  int feedback_count = 0;
+  std::uint64_t solves = 0;  // dWorldStep calls
   double collision_s = 0.0, solver_s = 0.0;
 };
 
