@@ -9,12 +9,12 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
 
 namespace amosclimb {
 namespace {
@@ -171,8 +171,8 @@ Link read_link(const Source& src, const TiXmlElement* e) {
   for (auto* c = e->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
     link.shapes.push_back(read_collision(src, c, link.name));
     if (!names.insert(link.shapes.back().name).second)
-      src.fail(c, "link '" + link.name + "' has two collisions named '" + link.shapes.back().name +
-                      "'");
+      src.fail(
+          c, "link '" + link.name + "' has two collisions named '" + link.shapes.back().name + "'");
   }
   return link;
 }
@@ -219,8 +219,8 @@ JointElement read_joint(const Source& src, const TiXmlElement* e) {
   // the servo's stall torque and no-load speed: its torque-speed line needs both positive
   j.joint.effort = attr_double(src, limit, "effort");
   if (j.joint.effort <= 0)
-    src.fail(limit, owner + " needs a positive effort (stall torque), got " +
-                        limit->Attribute("effort"));
+    src.fail(limit,
+             owner + " needs a positive effort (stall torque), got " + limit->Attribute("effort"));
   j.joint.velocity = attr_double(src, limit, "velocity");
   if (j.joint.velocity <= 0)
     src.fail(limit, owner + " needs a positive velocity (no-load speed), got " +
@@ -333,8 +333,8 @@ Sensor read_sensor(const Source& src, const TiXmlElement* e, const RobotModel& m
     s.type = t == "infrared" ? SensorType::kInfrared : SensorType::kUltrasonic;
     read_ray(src, e, s);
   } else {
-    src.fail(e, "sensor '" + s.name + "' has unknown type '" + t +
-                    "' (contact, infrared, ultrasonic)");
+    src.fail(
+        e, "sensor '" + s.name + "' has unknown type '" + t + "' (contact, infrared, ultrasonic)");
   }
   return s;
 }
@@ -354,8 +354,8 @@ void check_xml_text(const std::string& xml, const std::string& file) {
       const size_t close = xml.find('>', i);
       if (close == std::string::npos) break;  // tinyxml names the error
       if (xml[close - 1] != '/' && ++depth > kMaxXmlDepth)
-        throw Error(located(file, line, "XML nested deeper than " + std::to_string(kMaxXmlDepth) +
-                                            " elements"));
+        throw Error(located(
+            file, line, "XML nested deeper than " + std::to_string(kMaxXmlDepth) + " elements"));
     }
   }
 }
@@ -384,8 +384,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   std::vector<const TiXmlElement*> link_elements;
   std::set<std::string> names;
   for (auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) {
-    if (links.size() == kMaxLinks)
-      src.fail(e, "more than " + std::to_string(kMaxLinks) + " links");
+    if (links.size() == kMaxLinks) src.fail(e, "more than " + std::to_string(kMaxLinks) + " links");
     links.push_back(read_link(src, e));
     link_elements.push_back(e);
     if (!names.insert(links.back().name).second)
@@ -410,16 +409,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
 }
 
 RobotModel load_urdf(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(located(path, 0, "cannot open the URDF file"));
-  std::string text;
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxUrdfBytes)
-      throw Error(located(path, 0, "is larger than 4 MiB (not a robot description)"));
-  }
-  return parse_urdf(text, path);
+  return parse_urdf(
+      read_file_bounded(path, "the URDF file", kMaxUrdfBytes, "not a robot description"), path);
 }
 
 }  // namespace amosclimb

@@ -1,5 +1,8 @@
 #include "strict_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -10,10 +13,8 @@
 #include <set>
 #include <sstream>
 
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
-
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
 #include "amosclimb/experiment/experiment.hpp"
 
 namespace amosclimb {
@@ -394,16 +395,8 @@ std::string read_text_file(const std::string& path, const std::string& what) {
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(located(path, 0, "cannot open the file"));
-  std::string text;
-  char buf[65536];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxYamlBytes)
-      throw Error(located(path, 0, "is larger than 1 MiB (not a scenario or experiment)"));
-  }
-  return parse_yaml_text(text, path);
+  return parse_yaml_text(
+      read_file_bounded(path, "the file", kMaxYamlBytes, "not a scenario or experiment"), path);
 }
 
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {
