@@ -84,8 +84,9 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   for (int trunk : {rear_, front_}) {
     const auto& shapes = model.links[trunk].shapes;
     if (shapes.empty() || shapes.front().type != ShapeType::kBox)
-      throw Error(located(model.source, 0, "link '" + model.links[trunk].name +
-                                               "' needs a box collision shape (its first)"));
+      throw Error(located(
+          model.source, 0,
+          "link '" + model.links[trunk].name + "' needs a box collision shape (its first)"));
   }
   for (int leg = 0; leg < kLegs; ++leg) {
     const int tib = model.link_index(std::string(leg_name(leg)) + "_tibia");
@@ -99,8 +100,9 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
       foot_radius_.back() = s.radius;
     }
     if (foot_shapes_.back().empty())
-      throw Error(located(model.source, 0, "link '" + model.links[tib].name +
-                                               "' needs a sphere collision shape (the foot)"));
+      throw Error(located(
+          model.source, 0,
+          "link '" + model.links[tib].name + "' needs a sphere collision shape (the foot)"));
   }
   weight_n_ = model.total_mass() * scenario.world.mass_scale * scenario.world.gravity.norm();
   const long hold_steps = std::max(1L, std::lround(scenario.outcome.settle_s / scenario.world.dt));
@@ -374,6 +376,7 @@ void TrialObserver::state_names(std::vector<std::string>& n) {
   for (int leg = 0; leg < kLegs; ++leg) {
     n.push_back(std::string("foot_x_") + leg_name(leg));
     n.push_back(std::string("foot_z_") + leg_name(leg));
+    n.push_back(std::string("ft_") + leg_name(leg));  // friction force [N]
   }
 }
 
@@ -387,7 +390,8 @@ void TrialObserver::state_values(const World& world, std::vector<double>& v) con
   v.push_back(body_angle_deg(world));
   v.push_back(world.joint_angle(bj_) * kRad2Deg);
   v.push_back(world.robot_com().z());
-  for (int tib : tibias_) {
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const int tib = tibias_[leg];
     const Pose t = world.link_pose(tib);
     Vec3 foot = t.position;
     for (const auto& s : model_.links[tib].shapes) {
@@ -395,6 +399,7 @@ void TrialObserver::state_values(const World& world, std::vector<double>& v) con
     }
     v.push_back(foot.x());
     v.push_back(foot.z());
+    v.push_back(world.shape_tangential_force(tib, foot_shapes_[leg]));
   }
 }
 
