@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/results.hpp"
 #include "amosclimb/world/servo.hpp"
 
 namespace amosclimb {
@@ -66,6 +67,22 @@ std::string climb_missing_now(const ClimbView& v, const StepObstacle& s, const O
   return "";
 }
 
+std::string goal_missing_now(const ClimbView& v, const GoalConfig& goal,
+                             const TerrainGeometry& terrain, const OutcomeConfig& o) {
+  if (!v.trunk_missing.empty()) return v.trunk_missing;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const FootView& f = v.feet[leg];
+    if (!f.has_stance) return foot_label(leg) + " has not touched anything";
+    const Vec3& p = f.stance;
+    if (p.x() <= goal.x_min) return foot_label(leg) + " last stance before the goal";
+    const double off = p.z() - terrain_height(terrain, p.x(), p.y());
+    if (std::abs(off) > o.foot_height_tolerance_m)
+      return foot_label(leg) + " last stance " + cm(std::abs(off)) +
+             (off > 0 ? " above" : " below") + " the terrain";
+  }
+  return "";
+}
+
 std::string weight_missing(double mean_fraction, const OutcomeConfig& o) {
   if (mean_fraction >= o.weight_fraction) return "";
   return "feet carried " + std::to_string(static_cast<int>(std::floor(100.0 * mean_fraction))) +
@@ -73,7 +90,7 @@ std::string weight_missing(double mean_fraction, const OutcomeConfig& o) {
 }
 
 TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, const World& world)
-    : model_(model), scenario_(scenario) {
+    : model_(model), scenario_(scenario), terrain_{world.obstacles(), world.heightfields()} {
   rear_ = model.link_index("trunk_rear");
   front_ = model.link_index("trunk_front");
   bj_ = model.joint_index("BJ");
@@ -84,8 +101,9 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
   for (int trunk : {rear_, front_}) {
     const auto& shapes = model.links[trunk].shapes;
     if (shapes.empty() || shapes.front().type != ShapeType::kBox)
-      throw Error(located(model.source, 0, "link '" + model.links[trunk].name +
-                                               "' needs a box collision shape (its first)"));
+      throw Error(located(
+          model.source, 0,
+          "link '" + model.links[trunk].name + "' needs a box collision shape (its first)"));
   }
   for (int leg = 0; leg < kLegs; ++leg) {
     const int tib = model.link_index(std::string(leg_name(leg)) + "_tibia");
@@ -99,8 +117,9 @@ TrialObserver::TrialObserver(const RobotModel& model, const Scenario& scenario, 
       foot_radius_.back() = s.radius;
     }
     if (foot_shapes_.back().empty())
-      throw Error(located(model.source, 0, "link '" + model.links[tib].name +
-                                               "' needs a sphere collision shape (the foot)"));
+      throw Error(located(
+          model.source, 0,
+          "link '" + model.links[tib].name + "' needs a sphere collision shape (the foot)"));
   }
   weight_n_ = model.total_mass() * scenario.world.mass_scale * scenario.world.gravity.norm();
   const long hold_steps = std::max(1L, std::lround(scenario.outcome.settle_s / scenario.world.dt));
@@ -218,6 +237,42 @@ std::string TrialObserver::trunk_missing(const World& world) const {
   return "";
 }
 
+// every corner of both trunk segments beyond the goal, the trunk not tilted
+std::string TrialObserver::goal_trunk_missing(const World& world) const {
+  const double x_min = scenario_.outcome.goal->x_min;
+  for (int link : {rear_, front_}) {
+    const Pose p = world.link_pose(link);
+    for (const auto& shape : model_.links[link].shapes) {
+      if (shape.type != ShapeType::kBox) continue;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 half = 0.5 * shape.size;
+        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                          (c & 4 ? 1 : -1) * half.z());
+        if (p.apply(shape.origin.apply(corner)).x() <= x_min)
+          return std::string("the ") + (link == rear_ ? "rear" : "front") +
+                 " trunk segment is not wholly beyond the goal";
+      }
+    }
+  }
+  if (std::abs(pitch_deg(world)) >= 30.0 || std::abs(roll_deg(world)) >= 30.0)
+    return "the trunk is tilted by 30 deg or more";
+  return "";
+}
+
+// a goal decides when given; otherwise a step's top
+bool TrialObserver::has_success_rule() const {
+  return scenario_.outcome.goal || scenario_.step;
+}
+
+std::string TrialObserver::success_missing_now(const World& world) const {
+  if (!scenario_.outcome.goal)
+    return climb_missing_now(climb_view(world), *scenario_.step, scenario_.outcome);
+  ClimbView v;
+  v.trunk_missing = goal_trunk_missing(world);
+  v.feet = feet_;
+  return goal_missing_now(v, *scenario_.outcome.goal, terrain_, scenario_.outcome);
+}
+
 // each foot's latest stance and ground touch, and the feet's share of the weight
 void TrialObserver::observe_feet(const World& world) {
   double carried = 0.0;
@@ -297,19 +352,19 @@ void TrialObserver::check_outcome(const World& world) {
     decided_ = true;
     return;
   }
-  if (!scenario_.step) return;
-  if (fell_off(world)) {
+  if (!has_success_rule()) return;
+  if (!scenario_.outcome.goal && fell_off(world)) {
     r_.outcome = Outcome::kFell;
     r_.message = "the trunk fell off the step";
     decided_ = true;
     return;
   }
   // strict: trunk and every foot up throughout the hold, the feet carrying the weight
-  if (climb_missing_now(climb_view(world), *scenario_.step, o).empty()) {
+  if (success_missing_now(world).empty()) {
     if (on_top_since_ < 0) on_top_since_ = t;
     if (t - on_top_since_ >= o.settle_s - 1e-9) {
       if (weight_missing(mean_weight_share(), o).empty()) {
-        r_.outcome = Outcome::kClimbed;
+        r_.outcome = o.goal ? Outcome::kReached : Outcome::kClimbed;
         r_.time_to_climb_s = on_top_since_;
         decided_ = true;
         return;
@@ -340,11 +395,11 @@ void TrialObserver::numerical_failure(const World& world) {
 TrialResult TrialObserver::finish(const World& world) {
   TrialResult r = r_;
   r.sim_time_s = world.time();
-  if (!decided_) r.outcome = scenario_.step ? Outcome::kTimeout : Outcome::kCompleted;
+  if (!decided_) r.outcome = has_success_rule() ? Outcome::kTimeout : Outcome::kCompleted;
   if (r.outcome == Outcome::kNumericalFailure) return r;
   r.foot_friction_p95 = friction_p95();
-  if (scenario_.step && r.outcome != Outcome::kClimbed) {
-    r.reason = climb_missing_now(climb_view(world), *scenario_.step, scenario_.outcome);
+  if (has_success_rule() && !is_success(r.outcome)) {
+    r.reason = success_missing_now(world);
     if (r.reason.empty()) r.reason = weight_missing(mean_weight_share(), scenario_.outcome);
     if (r.reason.empty())
       r.reason =

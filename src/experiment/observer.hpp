@@ -26,6 +26,10 @@ struct ClimbView {
 // the first condition of a strict climb that is missing now, or "" when none is
 std::string climb_missing_now(const ClimbView& v, const StepObstacle& step,
                               const OutcomeConfig& outcome);
+// the same for a goal: the trunk (in v.trunk_missing) and every foot's latest stance beyond
+// goal.x_min, each stance on the terrain's surface within the foot height tolerance
+std::string goal_missing_now(const ClimbView& v, const GoalConfig& goal,
+                             const TerrainGeometry& terrain, const OutcomeConfig& outcome);
 // the weight condition: the feet's mean share of the robot's weight over the hold
 std::string weight_missing(double mean_fraction, const OutcomeConfig& outcome);
 
@@ -47,6 +51,9 @@ class TrialObserver {
   void observe_torques(const World& world);
   bool fell_off(const World& world);
   std::string trunk_missing(const World& world) const;
+  std::string goal_trunk_missing(const World& world) const;
+  std::string success_missing_now(const World& world) const;
+  bool has_success_rule() const;
   void observe_feet(const World& world);
   double mean_weight_share() const;
   void count_friction(double ratio);
@@ -59,6 +66,7 @@ class TrialObserver {
 
   const RobotModel& model_;
   const Scenario& scenario_;
+  TerrainGeometry terrain_;  // what the world holds, for the goal's surface check
   int rear_ = -1, front_ = -1;
   int bj_ = -1;
   std::vector<int> tibias_;

@@ -18,13 +18,16 @@ const char* to_string(Outcome o) {
       return "numerical_failure";
     case Outcome::kError:
       return "error";
+    case Outcome::kReached:
+      return "reached";
   }
   return "?";
 }
 
 bool outcome_from_string(const std::string& name, Outcome& out) {
-  for (Outcome o : {Outcome::kCompleted, Outcome::kClimbed, Outcome::kStuck, Outcome::kFell,
-                    Outcome::kTimeout, Outcome::kNumericalFailure, Outcome::kError}) {
+  for (Outcome o :
+       {Outcome::kCompleted, Outcome::kClimbed, Outcome::kStuck, Outcome::kFell, Outcome::kTimeout,
+        Outcome::kNumericalFailure, Outcome::kError, Outcome::kReached}) {
     if (name == to_string(o)) {
       out = o;
       return true;

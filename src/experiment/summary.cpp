@@ -13,7 +13,7 @@ namespace amosclimb {
 namespace {
 
 const char* kOutcomes[] = {"climbed", "completed",         "stuck", "fell",
-                           "timeout", "numerical_failure", "error"};
+                           "timeout", "numerical_failure", "error", "reached"};
 
 bool same_value(const std::string& a, const std::string& b) {
   return canonical_value(a) == canonical_value(b);
@@ -80,7 +80,7 @@ std::string pad(const std::string& s, size_t width) {
 }  // namespace
 
 bool is_success(Outcome o) {
-  return o == Outcome::kClimbed;
+  return o == Outcome::kClimbed || o == Outcome::kReached;
 }
 
 Quartiles quartiles(std::vector<double> v) {

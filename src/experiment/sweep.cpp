@@ -129,7 +129,7 @@ class Progress {
 
   void done(const TrialSpec& spec, Outcome o) {
     ++done_;
-    if (o == Outcome::kClimbed) ++successes_;
+    if (is_success(o)) ++successes_;
     if (!enabled_) return;
     const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
     const double eta = done_ ? elapsed / done_ * (total_ - done_) : 0.0;

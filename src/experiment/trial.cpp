@@ -2,6 +2,7 @@
 // observers of the state after every step.
 #include "amosclimb/experiment/trial.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -32,6 +33,26 @@ double standing_height(const RobotModel& model, const std::vector<double>& angle
     }
   }
   return -lowest + 0.0005;
+}
+
+// trunk height at which the feet stand on the terrain under them: the highest surface under
+// any foot (its centre and its rim) sets it, so robot.start.z is never guessed
+double start_height(const RobotModel& model, const std::vector<double>& angles, const Pose& base,
+                    const TerrainGeometry& terrain) {
+  const auto poses = model.link_poses(angles);
+  double z = standing_height(model, angles);
+  for (size_t i = 0; i < model.links.size(); ++i) {
+    for (const auto& s : model.links[i].shapes) {
+      if (s.type != ShapeType::kSphere) continue;
+      const Vec3 c = base.apply(poses[i].apply(s.origin.position));
+      double top = 0.0;
+      for (const Vec3& d : {Vec3(0, 0, 0), Vec3(s.radius, 0, 0), Vec3(-s.radius, 0, 0),
+                            Vec3(0, s.radius, 0), Vec3(0, -s.radius, 0)})
+        top = std::max(top, terrain_height(terrain, c.x() + d.x(), c.y() + d.y()));
+      if (top > 0) z = std::max(z, top - (c.z() - base.position.z() - s.radius) + 0.0005);
+    }
+  }
+  return z;
 }
 
 // fills `targets` (model order) from a command (controller order), reusing its storage
@@ -109,10 +130,13 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   const JointLayout& layout = sensors.layout();
   auto controller = make_controller(scenario.controller);
   const auto angles = start_angles(model, layout, stance_posture(scenario.controller.motors));
-  const double z = scenario.robot.z >= 0 ? scenario.robot.z : standing_height(model, angles);
-  const Pose base{Vec3(scenario.robot.x, scenario.robot.y, z),
-                  Quat(Eigen::AngleAxisd(scenario.robot.yaw, Vec3::UnitZ()))};
-  World world(model, scenario.world, scenario.servo, scenario_boxes(scenario), base, angles);
+  const TerrainGeometry terrain = scenario_terrain(scenario);
+  Pose base{Vec3(scenario.robot.x, scenario.robot.y, 0.0),
+            Quat(Eigen::AngleAxisd(scenario.robot.yaw, Vec3::UnitZ()))};
+  base.position.z() =
+      scenario.robot.z >= 0 ? scenario.robot.z : start_height(model, angles, base, terrain);
+  World world(model, scenario.world, scenario.servo, terrain.boxes, base, angles,
+              terrain.heightfields);
   TrialObserver obs(model, scenario, world);
 
   const int every =

@@ -40,6 +40,14 @@ struct HeldFrame {
   long index = 0;
 };
 
+// the world's heightfields as the renderer draws them
+std::vector<HeightfieldView> heightfield_views(const World& world) {
+  std::vector<HeightfieldView> views;
+  for (const Heightfield& f : world.heightfields())
+    views.push_back(HeightfieldView{f.origin, f.cell_m, f.nx, f.ny, f.heights});
+  return views;
+}
+
 std::unique_ptr<render::VideoPipe> open_video(const FrameSinkConfig& c) {
   if (c.video_path.empty()) return nullptr;
   return std::make_unique<render::VideoPipe>(c.video_path, c.camera.width, c.camera.height, c.fps);
@@ -55,6 +63,7 @@ class RenderedFrameSink : public FrameSink {
         writer_([this](const Image& image, long index) { output(image, index); }, kQueuedFrames) {}
 
   void write(const World& world) override {
+    if (count_ == 0) renderer_.set_heightfields(heightfield_views(world));
     Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
     profile_.render_s += renderer_.last_times().draw_s;
     profile_.shadow_s += renderer_.last_times().shadow_s;

@@ -42,6 +42,7 @@ struct EngineSetup {
   const std::vector<BoxObstacle>& obstacles;
   const Pose& base;
   const std::vector<double>& angles;
+  const std::vector<Heightfield>& heightfields;
 };
 
 std::unique_ptr<WorldEngine> make_ode_world(const EngineSetup& setup);

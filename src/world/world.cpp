@@ -41,15 +41,17 @@ struct World::Impl {
   const RobotModel& model;
   WorldConfig config;
   std::vector<BoxObstacle> obstacles;
+  std::vector<Heightfield> heightfields;
   std::vector<double> targets;
   std::unique_ptr<WorldEngine> engine;
 };
 
 World::World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
              const std::vector<BoxObstacle>& obstacles, const Pose& base,
-             const std::vector<double>& angles)
-    : impl_(std::make_unique<Impl>(Impl{model, config, obstacles, {}, nullptr})) {
-  impl_->engine = make_engine(EngineSetup{model, config, servo, obstacles, base, angles});
+             const std::vector<double>& angles, const std::vector<Heightfield>& heightfields)
+    : impl_(std::make_unique<Impl>(Impl{model, config, obstacles, heightfields, {}, nullptr})) {
+  impl_->engine =
+      make_engine(EngineSetup{model, config, servo, obstacles, base, angles, heightfields});
   impl_->targets.assign(model.joints.size(), 0.0);
   for (size_t j = 0; j < angles.size() && j < model.joints.size(); ++j)
     impl_->targets[j] = angles[j];
@@ -96,6 +98,9 @@ const WorldConfig& World::config() const {
 }
 const std::vector<BoxObstacle>& World::obstacles() const {
   return impl_->obstacles;
+}
+const std::vector<Heightfield>& World::heightfields() const {
+  return impl_->heightfields;
 }
 
 double World::joint_angle(int joint) const {
@@ -175,7 +180,7 @@ std::vector<GeomView> World::geoms() const {
     const auto& o = impl_->obstacles[i];
     GeomView v;
     v.size = o.size;
-    v.pose = Pose{o.center, Quat(Eigen::AngleAxisd(o.yaw, Vec3::UnitZ()))};
+    v.pose = Pose{o.center, o.rotation};
     v.obstacle = static_cast<int>(i);
     out.push_back(v);
   }

@@ -51,7 +51,8 @@ BoxObstacle box_ahead_of(const World& w, const Sensor& s, double gap) {
   BoxObstacle b;
   b.size = Vec3(0.05, 0.05, 0.05);
   b.center = p.position + dir * (gap + 0.025);
-  b.yaw = std::atan2(dir.y(), dir.x());  // face the sensor
+  b.rotation =
+      Quat(Eigen::AngleAxisd(std::atan2(dir.y(), dir.x()), Vec3::UnitZ()));  // face the sensor
   return b;
 }
 

@@ -4,8 +4,18 @@
 
 namespace amosclimb {
 
+// kClimbed: up on a step's top; kReached: at a terrain's goal (outcome.goal), both successes.
 // kError: the trial could not run (a setup or i/o error, a crashed worker): not physics
-enum class Outcome { kCompleted, kClimbed, kStuck, kFell, kTimeout, kNumericalFailure, kError };
+enum class Outcome {
+  kCompleted,
+  kClimbed,
+  kStuck,
+  kFell,
+  kTimeout,
+  kNumericalFailure,
+  kError,
+  kReached
+};
 
 const char* to_string(Outcome o);
 // the inverse; returns false for an unknown name

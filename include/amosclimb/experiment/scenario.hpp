@@ -7,6 +7,7 @@
 #include "amosclimb/control/controller.hpp"
 #include "amosclimb/model/robot_model.hpp"
 #include "amosclimb/sensors/sensor_suite.hpp"
+#include "amosclimb/terrain/terrain.hpp"
 #include "amosclimb/world/config.hpp"
 
 namespace amosclimb {
@@ -27,6 +28,11 @@ struct RobotStart {
   double yaw = 0.0;         // [rad]
 };
 
+// a success region for any terrain: the whole trunk and every foot beyond x_min
+struct GoalConfig {
+  double x_min = 1.0;  // [m]
+};
+
 // decides a climbing run's outcome from the simulated state
 struct OutcomeConfig {
   double flip_deg = 70.0;          // |roll| or |pitch| of the rear trunk beyond this: fell
@@ -37,6 +43,8 @@ struct OutcomeConfig {
   // this height of it [m], and the feet carrying this share of the weight on average [-]
   double foot_height_tolerance_m = 0.01;
   double weight_fraction = 0.9;
+  // reached: the climbed conditions beyond the goal instead of on the step's top
+  std::optional<GoalConfig> goal;
 };
 
 // scale factors on nominal quantities (domain randomisation and robustness studies)
@@ -57,6 +65,7 @@ struct Scenario {
   WorldConfig world;
   std::vector<BoxObstacle> obstacles;
   std::optional<StepObstacle> step;
+  std::vector<TerrainPiece> terrain;  // world.terrain, in world coordinates
   RobotStart robot;
   ServoConfig servo;
   SensorsConfig sensors;
@@ -82,5 +91,7 @@ std::string scenario_reference_markdown(const std::string& path = "");
 
 // the boxes a scenario puts into the world (obstacles plus the step)
 std::vector<BoxObstacle> scenario_boxes(const Scenario& s);
+// everything it puts there: those boxes, then the terrain's boxes and heightfields
+TerrainGeometry scenario_terrain(const Scenario& s);
 
 }  // namespace amosclimb

@@ -29,16 +29,28 @@ struct WorldConfig {
   double erp = 0.2;                  // joint error reduction per step [-]
   double cfm = 1e-6;                 // joint constraint force mixing [-]
   ContactConfig contact;
-  double mass_scale = 1.0;  // every link's mass and inertia times this [-] (scenario key scale.mass)
+  double mass_scale =
+      1.0;  // every link's mass and inertia times this [-] (scenario key scale.mass)
 };
 
-// a solid box on the ground (the steps and walls of a scenario)
+// a solid box in the world (the steps, walls and terrain boxes of a scenario)
 struct BoxObstacle {
   std::string name = "box";
   Vec3 size = Vec3(0.1, 0.1, 0.1);   // full extents [m]
   Vec3 center = Vec3(0.5, 0, 0.05);  // [m]
-  double yaw = 0.0;                  // about z [rad]
+  Quat rotation = Quat::Identity();  // box frame in the world
   double friction = 1.5;             // mu against the robot [-]
+};
+
+// a solid grid of heights (rough ground): solid from its surface down to below the ground
+struct Heightfield {
+  std::string name = "rough";
+  Vec3 origin = Vec3::Zero();   // world position of sample (0, 0) at height 0 [m]
+  double cell_m = 0.02;         // sample spacing along x and y [m]
+  int nx = 0;                   // samples along x, at least 2
+  int ny = 0;                   // samples along y, at least 2
+  std::vector<double> heights;  // nx * ny, heights[iy * nx + ix] above origin.z [m]
+  double friction = 1.5;        // mu against the robot [-]
 };
 
 // which servo law drives the joints

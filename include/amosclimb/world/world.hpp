@@ -34,7 +34,7 @@ class World {
  public:
   World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
         const std::vector<BoxObstacle>& obstacles, const Pose& base,
-        const std::vector<double>& angles);
+        const std::vector<double>& angles, const std::vector<Heightfield>& heightfields = {});
   ~World();
   World(const World&) = delete;
   World& operator=(const World&) = delete;
@@ -50,6 +50,7 @@ class World {
   const RobotModel& model() const;
   const WorldConfig& config() const;
   const std::vector<BoxObstacle>& obstacles() const;
+  const std::vector<Heightfield>& heightfields() const;
 
   double joint_angle(int joint) const;   // [rad]
   double joint_rate(int joint) const;    // [rad/s]
@@ -67,7 +68,7 @@ class World {
   double sphere_clearance(int link) const;
 
   // distance to the first environment surface along a ray, or a negative value if none in
-  // max_range; rays see the ground and obstacles, never the robot
+  // max_range; rays see the ground, obstacles and heightfields, never the robot
   double cast_ray(const Vec3& origin, const Vec3& direction, double max_range) const;
 
   std::vector<GeomView> geoms() const;

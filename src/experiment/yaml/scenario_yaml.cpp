@@ -8,6 +8,7 @@
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/scenario.hpp"
 #include "strict_reader.hpp"
+#include "terrain_yaml.hpp"
 
 namespace amosclimb {
 namespace {
@@ -33,7 +34,7 @@ BoxObstacle read_box(const StrictMap& world, const YAML::Node& n, int index) {
   b.size = m.vec3("size", b.size);
   if (b.size.minCoeff() <= 0) m.fail("size", "must be positive");
   b.center = m.vec3("center", b.center);
-  b.yaw = m.number("yaw_deg", 0.0) * kDeg;
+  b.rotation = Quat(Eigen::AngleAxisd(m.number("yaw_deg", 0.0) * kDeg, Vec3::UnitZ()));
   b.friction = m.non_negative("friction", b.friction);
   m.finish();
   return b;
@@ -71,6 +72,7 @@ void read_world(StrictMap m, Scenario& s) {
   int i = 0;
   for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
   if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));
+  s.terrain = read_terrain(m, w.engine);
   m.finish();
 }
 
@@ -240,10 +242,26 @@ void apply_scale(Scenario& s) {
   s.world.contact.stiffness *= c.contact_stiffness;
   if (s.step) s.step->friction *= c.step_friction;
   for (auto& b : s.obstacles) b.friction *= c.step_friction;
+  for (auto& p : s.terrain) p.friction *= c.step_friction;
   s.sensors.noise *= c.sensor_noise;
 }
 
-void read_outcome(StrictMap m, OutcomeConfig& o) {
+// the goal must lie ahead of the start, or a trial would begin in it
+std::optional<GoalConfig> read_goal(StrictMap m, double start_x) {
+  if (!m.has("x_min")) {
+    m.finish();
+    return std::nullopt;
+  }
+  GoalConfig g;
+  g.x_min = m.number("x_min", g.x_min);
+  if (g.x_min <= start_x)
+    m.fail("x_min", "is behind the start (robot.start.x " + yaml_number(start_x) +
+                        " m): the goal must lie ahead of it");
+  m.finish();
+  return g;
+}
+
+void read_outcome(StrictMap m, OutcomeConfig& o, double start_x) {
   o.flip_deg = m.positive("flip_deg", o.flip_deg);
   if (o.flip_deg > 89) m.fail("flip_deg", "must be below 90 deg");
   o.settle_s = m.non_negative("settle_s", o.settle_s);
@@ -253,6 +271,7 @@ void read_outcome(StrictMap m, OutcomeConfig& o) {
   if (o.foot_height_tolerance_m > 0.03) m.fail("foot_height_tolerance_m", "must be at most 0.03 m");
   o.weight_fraction = m.positive("weight_fraction", o.weight_fraction);
   if (o.weight_fraction < 0.5 || o.weight_fraction > 1) m.fail("weight_fraction", "must be 0.5..1");
+  o.goal = read_goal(m.map("goal"), start_x);
   m.finish();
 }
 
@@ -283,7 +302,7 @@ Scenario parse_scenario_logged(const std::string& text, const std::string& path,
   read_servo(top.map("servo"), s.servo);
   read_sensors(top.map("sensors"), s.sensors);
   read_controller(top.map("controller"), s.controller);
-  read_outcome(top.map("outcome"), s.outcome);
+  read_outcome(top.map("outcome"), s.outcome, s.robot.x);
   read_scale(top.map("scale"), s.scale);
   top.finish();
   apply_scale(s);
@@ -312,6 +331,14 @@ std::vector<BoxObstacle> scenario_boxes(const Scenario& s) {
     boxes.push_back(b);
   }
   return boxes;
+}
+
+TerrainGeometry scenario_terrain(const Scenario& s) {
+  TerrainGeometry t = build_terrain(s.terrain);
+  std::vector<BoxObstacle> boxes = scenario_boxes(s);
+  boxes.insert(boxes.end(), t.boxes.begin(), t.boxes.end());
+  t.boxes = std::move(boxes);
+  return t;
 }
 
 }  // namespace amosclimb

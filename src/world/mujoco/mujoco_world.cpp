@@ -148,8 +148,8 @@ struct MjcfBuilder {
     for (size_t i = 0; i < s.obstacles.size(); ++i) {
       const BoxObstacle& o = s.obstacles[i];
       xml << "    <geom name=\"env" << i + 1 << "\" type=\"box\" size=\"" << vec_text(0.5 * o.size)
-          << "\" pos=\"" << vec_text(o.center) << "\" euler=\"0 0 " << num(o.yaw) << "\" group=\""
-          << kEnvGroup << "\"/>\n";
+          << "\" pos=\"" << vec_text(o.center) << "\" quat=\"" << quat_text(o.rotation)
+          << "\" group=\"" << kEnvGroup << "\"/>\n";
     }
     xml << "    <body name=\"" << s.model.links[0].name << "\">\n      <freejoint/>\n";
     body(0, 1);
@@ -464,6 +464,9 @@ class MujocoWorld final : public WorldEngine {
 };
 
 std::unique_ptr<WorldEngine> make_mujoco_world(const EngineSetup& setup) {
+  // never a silently different world: a heightfield is not built here (yet)
+  if (!setup.heightfields.empty())
+    throw Error("terrain piece 'rough' is not supported by engine mujoco");
   return std::make_unique<MujocoWorld>(setup);
 }
 

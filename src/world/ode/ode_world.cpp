@@ -1,6 +1,7 @@
 // the ode door: bodies, geoms, hinges with servos, contacts and rays for one trial.
 #include <ode/ode.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -82,6 +83,7 @@ class OdeWorld final : public WorldEngine {
   std::vector<GeomTag> robot_tags;
   std::vector<dGeomID> env_geoms;
   std::vector<GeomTag> env_tags;
+  std::vector<dHeightfieldDataID> heightfield_data;
   std::vector<double> targets;
   std::vector<dJointFeedback> foot_feedback;
   std::vector<FootFeedback> foot_records;
@@ -94,7 +96,7 @@ class OdeWorld final : public WorldEngine {
     init_ode_once();
     obstacles = s.obstacles;
     create_world();
-    create_environment();
+    create_environment(s.heightfields);
     create_bodies();
     create_joints();
     place_robot(s.base, s.angles);
@@ -106,6 +108,7 @@ class OdeWorld final : public WorldEngine {
   ~OdeWorld() override {
     for (auto g : robot_geoms) dGeomDestroy(g);
     for (auto g : env_geoms) dGeomDestroy(g);
+    for (auto d : heightfield_data) dGeomHeightfieldDataDestroy(d);
     if (ray) dGeomDestroy(ray);
     if (contact_group) dJointGroupDestroy(contact_group);
     if (robot_space) dSpaceDestroy(robot_space);
@@ -131,21 +134,50 @@ class OdeWorld final : public WorldEngine {
     foot_records.resize(kMaxFeedback);
   }
 
-  void create_environment() {
-    env_tags.reserve(obstacles.size() + 1);
+  void create_environment(const std::vector<Heightfield>& fields) {
     env_geoms.push_back(dCreatePlane(env_space, 0, 0, 1, 0));
     env_tags.push_back(GeomTag{-1, -1, -1, true});
     for (size_t i = 0; i < obstacles.size(); ++i) {
       const auto& o = obstacles[i];
       dGeomID g = dCreateBox(env_space, o.size.x(), o.size.y(), o.size.z());
       dGeomSetPosition(g, o.center.x(), o.center.y(), o.center.z());
-      dMatrix3 r;
-      dRFromAxisAndAngle(r, 0, 0, 1, o.yaw);
-      dGeomSetRotation(g, r);
+      const dReal q[4] = {o.rotation.w(), o.rotation.x(), o.rotation.y(), o.rotation.z()};
+      dGeomSetQuaternion(g, q);
       env_geoms.push_back(g);
       env_tags.push_back(GeomTag{-1, static_cast<int>(i), -1, false});
     }
+    for (const Heightfield& f : fields) add_heightfield(f);
     for (size_t i = 0; i < env_geoms.size(); ++i) dGeomSetData(env_geoms[i], &env_tags[i]);
+  }
+
+  // an ode heightfield lies in its local xz plane with y up, centred on its position: turned
+  // +90 deg about x, local y is world z and local z is world -y, so rows go in reverse
+  void add_heightfield(const Heightfield& f) {
+    std::vector<double> rows(f.heights.size());
+    for (int iy = 0; iy < f.ny; ++iy) {
+      for (int ix = 0; ix < f.nx; ++ix)
+        rows[static_cast<size_t>(f.ny - 1 - iy) * f.nx + ix] = f.heights[iy * f.nx + ix];
+    }
+    const double lo = *std::min_element(f.heights.begin(), f.heights.end());
+    const double hi = *std::max_element(f.heights.begin(), f.heights.end());
+    const double wx = (f.nx - 1) * f.cell_m, wy = (f.ny - 1) * f.cell_m;
+    dHeightfieldDataID data = dGeomHeightfieldDataCreate();
+    // copied into ode (copy = 1); solid 1 m below the lowest sample (thickness)
+    dGeomHeightfieldDataBuildDouble(data, rows.data(), 1, wx, wy, f.nx, f.ny, 1.0, 0.0, 1.0, 0);
+    dGeomHeightfieldDataSetBounds(data, lo, hi);
+    dGeomID g = dCreateHeightfield(env_space, data, 1);
+    dGeomSetPosition(g, f.origin.x() + wx / 2, f.origin.y() + wy / 2, f.origin.z());
+    dMatrix3 r;
+    dRFromAxisAndAngle(r, 1, 0, 0, M_PI / 2);
+    dGeomSetRotation(g, r);
+    heightfield_data.push_back(data);
+    // the contact callback reads a surface's friction from obstacles: one entry per field
+    BoxObstacle surface;
+    surface.name = f.name;
+    surface.friction = f.friction;
+    obstacles.push_back(surface);
+    env_geoms.push_back(g);
+    env_tags.push_back(GeomTag{-1, static_cast<int>(obstacles.size() - 1), -1, false});
   }
 
   dGeomID make_geom(const Shape& s) {
