@@ -21,7 +21,7 @@ function(amosclimb_test name)
   gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(folder model world sensors control experiment cli render)
+foreach(folder model world sensors control experiment cli render terrain)
   amosclimb_test(${folder})
 endforeach()
 

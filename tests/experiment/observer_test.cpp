@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/results.hpp"
 #include "amosclimb/experiment/scenario.hpp"
 
 namespace amosclimb {
@@ -37,6 +38,54 @@ TEST(StrictClimb, HindFootOnTheFaceIsNotClimbed) {
   v.feet[5].stance = Vec3(0.738, 0.18, 0.06);  // L3 pressed against the face
   EXPECT_EQ(climb_missing_now(v, step13(), OutcomeConfig{}),
             "hind foot L3 last stance on the step face");
+}
+
+// 3 x 8 cm stairs from x 0.75 (landing from 1.35 at 24 cm) and a goal on the landing
+TerrainGeometry stairs() {
+  return build_terrain({{StairsPiece{}}});
+}
+
+// every foot's last stance on the landing beyond the goal at x 1.40
+ClimbView on_the_landing() {
+  ClimbView v;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    v.feet[leg].has_stance = true;
+    v.feet[leg].stance = Vec3(1.5 + 0.05 * (leg % 3), leg < 3 ? -0.18 : 0.18, 0.2403);
+  }
+  return v;
+}
+
+TEST(GoalReached, SixFeetOnTheLandingBeyondTheGoalIsReached) {
+  EXPECT_EQ(goal_missing_now(on_the_landing(), GoalConfig{1.40}, stairs(), OutcomeConfig{}), "");
+}
+
+TEST(GoalReached, HindFootOnTheStepBelowIsNotReached) {
+  ClimbView v = on_the_landing();
+  v.feet[2].stance = Vec3(1.30, -0.18, 0.1601);  // R3 still on the third step's tread
+  EXPECT_EQ(goal_missing_now(v, GoalConfig{1.40}, stairs(), OutcomeConfig{}),
+            "hind foot R3 last stance before the goal");
+}
+
+TEST(GoalReached, FootOffTheSurfaceIsNotReached) {
+  ClimbView v = on_the_landing();
+  v.feet[0].stance = Vec3(1.6, -0.18, 0.26);  // R1 rests 2 cm up, on a shin or a leg
+  EXPECT_EQ(goal_missing_now(v, GoalConfig{1.40}, stairs(), OutcomeConfig{}),
+            "front foot R1 last stance 2.0 cm above the terrain");
+}
+
+TEST(GoalReached, TrunkShortOfTheGoalComesFirst) {
+  ClimbView v = on_the_landing();
+  v.trunk_missing = "the rear trunk segment is not wholly beyond the goal";
+  EXPECT_EQ(goal_missing_now(v, GoalConfig{1.40}, stairs(), OutcomeConfig{}), v.trunk_missing);
+}
+
+TEST(GoalReached, ReachedIsASuccessAndReadsBack) {
+  Outcome o = Outcome::kError;
+  EXPECT_TRUE(outcome_from_string("reached", o));
+  EXPECT_EQ(o, Outcome::kReached);
+  EXPECT_TRUE(is_success(Outcome::kReached));
+  EXPECT_TRUE(is_success(Outcome::kClimbed));
+  EXPECT_FALSE(is_success(Outcome::kTimeout));
 }
 
 TEST(StrictClimb, FootBelowTheTopBeyondTheToleranceIsNotClimbed) {

@@ -1,5 +1,8 @@
 #include "strict_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -9,9 +12,6 @@
 #include <fstream>
 #include <set>
 #include <sstream>
-
-#include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/parser.h>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/experiment.hpp"
