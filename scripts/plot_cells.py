@@ -35,7 +35,7 @@ def main():
         ax.axhline(95, color="gray", lw=0.8, ls="--")
         ax.set_xticks(range(len(cells)), names, rotation=40, ha="right", fontsize=7)
         ax.set_ylim(0, 105)
-        ax.set_ylabel("climbed [%]")
+        ax.set_ylabel("success: climbed or reached [%]")
         ax.set_title(f"{summary.get('experiment', '')}: {100 * h:.0f} cm" if h else "")
     fig.tight_layout()
     fig.savefig(out)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines ...]
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain ...]
 # (default: all)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
@@ -10,7 +10,7 @@ bin=build/bin/amosclimb
 results=experiments/results
 mkdir -p "$results" out
 studies=("$@")
-((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines)
+((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines terrain)
 
 # keeps a study's tables and plot: summary.csv, summary.json and its png
 keep() {
@@ -61,6 +61,11 @@ for study in "${studies[@]}"; do
       keep paper_sweep_mujoco out/paper_sweep_mujoco
       cp out/paper_sweep_mujoco.txt "$results/paper_sweep_mujoco_table.txt"
       "$bin" compare out/paper_sweep out/paper_sweep_mujoco | tee "$results/ode_vs_mujoco.txt" ;;
+    terrain)
+      sweep terrain
+      keep terrain out/terrain
+      /usr/bin/python3 build/share/amosclimb/scripts/plot_cells.py out/terrain "$results/terrain.png"
+      cp out/terrain.txt "$results/terrain_table.txt" ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac
 done

@@ -51,6 +51,25 @@ TEST(CmdRender, OldFramesAreReplaced) {
             (std::set<std::string>{"frame_000000.png", "frame_000001.png", "notes.txt"}));
 }
 
+// the rough piece's heightfield is drawn: bumps change the ground's pixels in front of the robot
+TEST(CmdRender, RoughGroundIsDrawn) {
+  const auto frame = [](const std::string& name, const std::string& sets) {
+    const std::string dir = test::temp_dir("cmd_render_" + name);
+    const auto r = test::run_cli("render " + stand() + " --out " + dir +
+                                 " --fps 1 --duration 1 --size 160x120 --no-overlay" + sets);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return read_png(dir + "/frame_000000.png");
+  };
+  const Image flat = frame("flat", "");
+  const Image rough = frame(
+      "rough",
+      " --set 'world.terrain=[{type: rough, amplitude: 0.1, wavelength: 0.3, distance: 0.5}]'");
+  ASSERT_EQ(flat.rgb.size(), rough.rgb.size());
+  size_t changed = 0;
+  for (size_t i = 0; i < flat.rgb.size(); ++i) changed += flat.rgb[i] != rough.rgb[i];
+  EXPECT_GT(changed, flat.rgb.size() / 50);
+}
+
 TEST(CmdRender, BadCameraIsASetupError) {
   const auto r = test::run_cli("render " + stand() + " --out " + test::temp_dir("cmd_render_cam") +
                                " --camera top");
