@@ -7,8 +7,10 @@
 #include <cmath>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/scenario.hpp"
 #include "amosclimb/world/world.hpp"
 #include "scenes.hpp"
+#include "test_paths.hpp"
 
 namespace amosclimb {
 namespace {
@@ -130,6 +132,31 @@ TEST(Terrain, MujocoRefusesAHeightfield) {
   if (!engine_available(Engine::kMujoco)) GTEST_SKIP() << "no mujoco in this build";
   const TerrainGeometry t = build_terrain({{RoughPiece{}}});
   EXPECT_THROW(terrain_world(t, Engine::kMujoco), Error);
+}
+
+TEST(TerrainKeys, RoughWithMujocoIsRefusedAtLoad) {
+  if (!engine_available(Engine::kMujoco)) GTEST_SKIP() << "no mujoco in this build";
+  const std::string text = "robot: {urdf: " + test::amos2_urdf() +
+                           "}\nworld: {engine: mujoco, terrain: [{type: rough}]}\n";
+  try {
+    parse_scenario(text, "s.yaml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(),
+                 "s.yaml:2:42: error: 'world.terrain[0].type' is rough: terrain piece 'rough' is "
+                 "not supported by engine mujoco");
+  }
+}
+
+TEST(TerrainKeys, StepSweepKeyStillReadsTheStepObstacle) {
+  const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"),
+                                   {"world.step_obstacle.height=0.09"});
+  ASSERT_TRUE(s.step.has_value());
+  EXPECT_EQ(s.step->height, 0.09);
+  EXPECT_TRUE(s.terrain.empty());
+  const TerrainGeometry t = scenario_terrain(s);
+  ASSERT_EQ(t.boxes.size(), 1u);
+  EXPECT_NEAR(terrain_height(t, 1.0, 0.0), 0.09, 1e-12);
 }
 
 }  // namespace
