@@ -133,6 +133,8 @@ const BadInput kCases[] = {
      "run {D}/f.yaml",
      "'world.terrain[0].size' gives 9006001 samples at cell 0.01 m: at most 1000000 (8 MB) per "
      "heightfield"},
+    {"heightfield_too_small", "world: {terrain: [{type: rough, size: [0.01, 1]}]}\n",
+     "run {D}/f.yaml", "'world.terrain[0].size' must be at least 2 cells (0.04 m) each way"},
     {"goal_behind_start", "outcome: {goal: {x_min: -0.5}}\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:25: error: 'outcome.goal.x_min' is behind the start (robot.start.x 0 m)"},
     {"terrain_type_unknown", "world: {terrain: [{type: stair}]}\n", "run {D}/f.yaml",

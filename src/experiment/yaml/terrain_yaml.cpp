@@ -88,6 +88,8 @@ RoughPiece read_rough(StrictMap& m) {
     p.size_x = size[0];
     p.size_y = size[1];
   }
+  if (p.size_x < 2 * p.cell || p.size_y < 2 * p.cell)
+    m.fail("size", "must be at least 2 cells (" + yaml_number(2 * p.cell) + " m) each way");
   p.distance = m.number("distance", p.distance);
   const double samples = (std::round(p.size_x / p.cell) + 1) * (std::round(p.size_y / p.cell) + 1);
   if (samples > kMaxHeightfieldSamples) {
