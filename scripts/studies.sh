@@ -65,7 +65,11 @@ for study in "${studies[@]}"; do
       sweep terrain
       keep terrain out/terrain
       /usr/bin/python3 build/share/amosclimb/scripts/plot_cells.py out/terrain "$results/terrain.png"
-      cp out/terrain.txt "$results/terrain_table.txt" ;;
+      cp out/terrain.txt "$results/terrain_table.txt"
+      sweep terrain_mujoco
+      keep terrain_mujoco out/terrain_mujoco
+      cp out/terrain_mujoco.txt "$results/terrain_mujoco_table.txt"
+      "$bin" compare out/terrain out/terrain_mujoco | tee "$results/terrain_ode_vs_mujoco.txt" ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac
 done
