@@ -1,7 +1,7 @@
 # beyond one step (issue 14): stairs, a gap, a ramp and rough ground, 20 randomised trials
 # each with the full reactive control and the paper sweep's randomisation. each variant
 # carries its scenario's terrain, goal and duration (scenarios/stairs_3x08cm.yaml,
-# gap_08cm.yaml, ramp_15deg.yaml, rough_2cm.yaml: keep the two in step)
+# gap_08cm.yaml, ramp_15deg.yaml, rough_2cm.yaml and terrain_mujoco.yaml: keep them in step)
 name: terrain
 scenario: ../scenarios/stairs_3x08cm.yaml
 vary:

@@ -128,23 +128,27 @@ TEST(Terrain, MujocoSeesTheSameBoxes) {
                  Engine::kMujoco);
 }
 
-TEST(Terrain, MujocoRefusesAHeightfield) {
+TEST(Terrain, MujocoSeesTheSameHeightfield) {
   if (!engine_available(Engine::kMujoco)) GTEST_SKIP() << "no mujoco in this build";
-  const TerrainGeometry t = build_terrain({{RoughPiece{}}});
-  EXPECT_THROW(terrain_world(t, Engine::kMujoco), Error);
+  RoughPiece r;
+  r.size_y = 1.0;  // not square, so a swapped axis shows
+  const TerrainGeometry t = build_terrain({{r}});
+  const Heightfield& f = t.heightfields[0];
+  const auto w = terrain_world(t, Engine::kMujoco);
+  for (auto [ix, iy] : {std::pair{50, 25}, {30, 40}, {64, 10}, {0, 0}, {90, 45}}) {
+    const double h = f.heights[iy * f.nx + ix];
+    EXPECT_NEAR(ray_height(*w, f.origin.x() + ix * f.cell_m, f.origin.y() + iy * f.cell_m), h, 1e-6)
+        << ix << " " << iy;
+  }
 }
 
-TEST(TerrainKeys, RoughWithMujocoIsRefusedAtLoad) {
+TEST(Terrain, BothEnginesAgreeBetweenSamples) {
   if (!engine_available(Engine::kMujoco)) GTEST_SKIP() << "no mujoco in this build";
-  const std::string text = "robot: {urdf: " + test::amos2_urdf() +
-                           "}\nworld: {engine: mujoco, terrain: [{type: rough}]}\n";
-  try {
-    parse_scenario(text, "s.yaml");
-    FAIL() << "no error";
-  } catch (const Error& e) {
-    EXPECT_STREQ(e.what(),
-                 "s.yaml:2:42: error: 'world.terrain[0].type' is rough: terrain piece 'rough' is "
-                 "not supported by engine mujoco");
+  const TerrainGeometry t = build_terrain({{RoughPiece{}}});
+  const auto ode = terrain_world(t), mujoco = terrain_world(t, Engine::kMujoco);
+  for (double x : {0.713, 1.2051, 1.9937}) {
+    for (double y : {-0.5123, 0.0071, 0.7349})
+      EXPECT_NEAR(ray_height(*ode, x, y), ray_height(*mujoco, x, y), 2e-4) << x << " " << y;
   }
 }
 

@@ -73,7 +73,7 @@ void read_world(StrictMap m, Scenario& s) {
   int i = 0;
   for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
   if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));
-  s.terrain = read_terrain(m, w.engine);
+  s.terrain = read_terrain(m);
   m.finish();
 }
 

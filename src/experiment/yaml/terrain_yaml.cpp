@@ -132,7 +132,7 @@ void check_overlaps(const std::vector<TerrainPiece>& pieces, const std::vector<S
 
 }  // namespace
 
-std::vector<TerrainPiece> read_terrain(const StrictMap& world, Engine engine) {
+std::vector<TerrainPiece> read_terrain(const StrictMap& world) {
   std::vector<TerrainPiece> pieces;
   std::vector<StrictMap> maps;
   int index = 0;
@@ -141,8 +141,6 @@ std::vector<TerrainPiece> read_terrain(const StrictMap& world, Engine engine) {
     if (!m.has("type")) m.fail("type", "is required: one of step, stairs, gap, ramp, box, rough");
     const std::string type =
         m.choice("type", "step", {"step", "stairs", "gap", "ramp", "box", "rough"});
-    if (type == "rough" && engine == Engine::kMujoco)
-      m.fail("type", "is rough: terrain piece 'rough' is not supported by engine mujoco");
     TerrainPiece piece;
     piece.shape = read_shape(m, type);
     piece.friction = m.non_negative("friction", piece.friction);

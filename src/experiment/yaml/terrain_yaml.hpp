@@ -7,7 +7,7 @@
 
 namespace amosclimb {
 
-// the pieces, each checked (ranges, the heightfield's memory bound, overlaps, the engine)
-std::vector<TerrainPiece> read_terrain(const StrictMap& world, Engine engine);
+// the pieces, each checked (ranges, the heightfield's memory bound, overlaps)
+std::vector<TerrainPiece> read_terrain(const StrictMap& world);
 
 }  // namespace amosclimb

@@ -2,6 +2,7 @@
 // from the ode materials, rays by mj_ray. README "Two engines" has the mapping.
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -77,6 +78,11 @@ double pair_friction(const Shape& robot, double surface, const ContactConfig& c)
   return robot.type == ShapeType::kSphere ? surface : std::min(surface, c.body_friction);
 }
 
+// mujoco's elevation scale: the highest sample (positive, as mujoco needs) [m]
+double heightfield_top(const Heightfield& f) {
+  return std::max(1e-6, *std::max_element(f.heights.begin(), f.heights.end()));
+}
+
 struct MjcfBuilder {
   const EngineSetup& s;
   std::ostringstream xml;
@@ -112,6 +118,37 @@ struct MjcfBuilder {
     }
   }
 
+  // env0 the ground, then the boxes, then the heightfields
+  double env_friction(size_t e) const {
+    if (e == 0) return s.config.contact.friction;
+    if (e <= s.obstacles.size()) return s.obstacles[e - 1].friction;
+    return s.heightfields[e - 1 - s.obstacles.size()].friction;
+  }
+
+  // a heightfield's grid: its heights are written into the compiled model (set_heights)
+  void heightfield_assets() {
+    if (s.heightfields.empty()) return;
+    xml << "  <asset>\n";
+    for (size_t i = 0; i < s.heightfields.size(); ++i) {
+      const Heightfield& f = s.heightfields[i];
+      xml << "    <hfield name=\"hf" << i << "\" nrow=\"" << f.ny << "\" ncol=\"" << f.nx
+          << "\" size=\"" << num(0.5 * (f.nx - 1) * f.cell_m) << " "
+          << num(0.5 * (f.ny - 1) * f.cell_m) << " " << num(heightfield_top(f)) << " 1\"/>\n";
+    }
+    xml << "  </asset>\n";
+  }
+
+  void heightfield_geoms() {
+    for (size_t i = 0; i < s.heightfields.size(); ++i) {
+      const Heightfield& f = s.heightfields[i];
+      const Vec3 centre =
+          f.origin + Vec3(0.5 * (f.nx - 1) * f.cell_m, 0.5 * (f.ny - 1) * f.cell_m, 0);
+      xml << "    <geom name=\"env" << s.obstacles.size() + 1 + i
+          << "\" type=\"hfield\" hfield=\"hf" << i << "\" pos=\"" << vec_text(centre)
+          << "\" group=\"" << kEnvGroup << "\"/>\n";
+    }
+  }
+
   void contacts(double foot_mass) {
     const ContactConfig& c = s.config.contact;
     const std::string solref = contact_solref(c, foot_mass);
@@ -119,8 +156,8 @@ struct MjcfBuilder {
     for (size_t l = 0; l < s.model.links.size(); ++l) {
       const auto& shapes = s.model.links[l].shapes;
       for (size_t g = 0; g < shapes.size(); ++g) {
-        for (size_t e = 0; e <= s.obstacles.size(); ++e) {
-          const double surface = e == 0 ? c.friction : s.obstacles[e - 1].friction;
+        for (size_t e = 0; e <= s.obstacles.size() + s.heightfields.size(); ++e) {
+          const double surface = env_friction(e);
           const double mu = pair_friction(shapes[g], surface, c);
           xml << "    <pair geom1=\"" << shape_name(static_cast<int>(l), static_cast<int>(g))
               << "\" geom2=\"env" << e << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu)
@@ -141,8 +178,9 @@ struct MjcfBuilder {
         << "  <option timestep=\"" << num(dt) << "\" gravity=\"" << vec_text(g)
         << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
         << "  <size nconmax=\"400\" njmax=\"2000\"/>\n"
-        << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n"
-        << "  <worldbody>\n"
+        << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n";
+    heightfield_assets();
+    xml << "  <worldbody>\n"
         << "    <geom name=\"env0\" type=\"plane\" size=\"0 0 1\" group=\"" << kEnvGroup
         << "\"/>\n";
     for (size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -151,6 +189,7 @@ struct MjcfBuilder {
           << "\" pos=\"" << vec_text(o.center) << "\" quat=\"" << quat_text(o.rotation)
           << "\" group=\"" << kEnvGroup << "\"/>\n";
     }
+    heightfield_geoms();
     xml << "    <body name=\"" << s.model.links[0].name << "\">\n      <freejoint/>\n";
     body(0, 1);
     xml << "    </body>\n  </worldbody>\n";
@@ -176,6 +215,7 @@ class MujocoWorld final : public WorldEngine {
                   ": mujoco has only the torque_speed servo (use world.engine ode)");
     substeps_ = std::max(1, static_cast<int>(std::ceil(config_.dt / kMaxStep - 1e-9)));
     load(MjcfBuilder{s, {}, {}}.build(config_.dt / substeps_));
+    set_heights(s.heightfields);
     place(s.base, s.angles);
     targets_.assign(model_.joints.size(), 0.0);
     for (size_t j = 0; j < s.angles.size() && j < targets_.size(); ++j) targets_[j] = s.angles[j];
@@ -262,6 +302,17 @@ class MujocoWorld final : public WorldEngine {
  private:
   // mujoco's own step at most [s]: the standing robot rings at 2.5 ms and up (README)
   static constexpr double kMaxStep = 0.002;
+
+  // mujoco's rows run along +y like ours; its samples are fractions of the elevation scale
+  void set_heights(const std::vector<Heightfield>& fields) {
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const Heightfield& f = fields[i];
+      const double top = heightfield_top(f);
+      float* data = m_->hfield_data + m_->hfield_adr[i];
+      for (size_t k = 0; k < f.heights.size(); ++k)
+        data[k] = static_cast<float>(f.heights[k] / top);
+    }
+  }
 
   void load(const std::string& xml) {
     mjVFS vfs;
@@ -464,9 +515,6 @@ class MujocoWorld final : public WorldEngine {
 };
 
 std::unique_ptr<WorldEngine> make_mujoco_world(const EngineSetup& setup) {
-  // never a silently different world: a heightfield is not built here (yet)
-  if (!setup.heightfields.empty())
-    throw Error("terrain piece 'rough' is not supported by engine mujoco");
   return std::make_unique<MujocoWorld>(setup);
 }
 
