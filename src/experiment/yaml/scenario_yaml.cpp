@@ -3,11 +3,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/scenario.hpp"
 #include "strict_reader.hpp"
+#include "terrain_yaml.hpp"
 
 namespace amosclimb {
 namespace {
@@ -37,7 +39,7 @@ BoxObstacle read_box(const StrictMap& world, const YAML::Node& n, int index) {
   b.size = m.vec3("size", b.size);
   if (b.size.minCoeff() <= 0) m.fail("size", "must be positive");
   b.center = m.vec3("center", b.center);
-  b.yaw = m.number("yaw_deg", 0.0) * kDeg;
+  b.rotation = Quat(Eigen::AngleAxisd(m.number("yaw_deg", 0.0) * kDeg, Vec3::UnitZ()));
   b.friction = m.non_negative("friction", b.friction);
   m.finish();
   return b;
@@ -75,6 +77,7 @@ void read_world(StrictMap m, Scenario& s) {
   int i = 0;
   for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
   if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));
+  s.terrain = read_terrain(m);
   m.finish();
 }
 
@@ -244,10 +247,26 @@ void apply_scale(Scenario& s) {
   s.world.contact.stiffness *= c.contact_stiffness;
   if (s.step) s.step->friction *= c.step_friction;
   for (auto& b : s.obstacles) b.friction *= c.step_friction;
+  for (auto& p : s.terrain) p.friction *= c.step_friction;
   s.sensors.noise *= c.sensor_noise;
 }
 
-void read_outcome(StrictMap m, OutcomeConfig& o) {
+// the goal must lie ahead of the start, or a trial would begin in it
+std::optional<GoalConfig> read_goal(StrictMap m, double start_x) {
+  if (!m.has("x_min")) {
+    m.finish();
+    return std::nullopt;
+  }
+  GoalConfig g;
+  g.x_min = m.number("x_min", g.x_min);
+  if (g.x_min <= start_x)
+    m.fail("x_min", "is behind the start (robot.start.x " + yaml_number(start_x) +
+                        " m): the goal must lie ahead of it");
+  m.finish();
+  return g;
+}
+
+void read_outcome(StrictMap m, OutcomeConfig& o, double start_x) {
   o.flip_deg = m.positive("flip_deg", o.flip_deg);
   if (o.flip_deg > 89) m.fail("flip_deg", "must be below 90 deg");
   o.settle_s = m.non_negative("settle_s", o.settle_s);
@@ -257,6 +276,7 @@ void read_outcome(StrictMap m, OutcomeConfig& o) {
   if (o.foot_height_tolerance_m > 0.03) m.fail("foot_height_tolerance_m", "must be at most 0.03 m");
   o.weight_fraction = m.positive("weight_fraction", o.weight_fraction);
   if (o.weight_fraction < 0.5 || o.weight_fraction > 1) m.fail("weight_fraction", "must be 0.5..1");
+  o.goal = read_goal(m.map("goal"), start_x);
   m.finish();
 }
 
@@ -287,7 +307,7 @@ Scenario parse_scenario_logged(const std::string& text, const std::string& path,
   read_servo(top.map("servo"), s.servo);
   read_sensors(top.map("sensors"), s.sensors);
   read_controller(top.map("controller"), s.controller);
-  read_outcome(top.map("outcome"), s.outcome);
+  read_outcome(top.map("outcome"), s.outcome, s.robot.x);
   read_scale(top.map("scale"), s.scale);
   top.finish();
   apply_scale(s);
@@ -318,6 +338,14 @@ std::vector<BoxObstacle> scenario_boxes(const Scenario& s) {
   return boxes;
 }
 
+TerrainGeometry scenario_terrain(const Scenario& s) {
+  TerrainGeometry t = build_terrain(s.terrain);
+  std::vector<BoxObstacle> boxes = scenario_boxes(s);
+  boxes.insert(boxes.end(), t.boxes.begin(), t.boxes.end());
+  t.boxes = std::move(boxes);
+  return t;
+}
+
 }  // namespace amosclimb
 
 namespace amosclimb {
@@ -326,6 +354,45 @@ namespace {
 // the smallest scenario: the built-in defaults around a robot
 const char* kMinimalScenario =
     "robot: {urdf: ../models/amos2/amos2.urdf}\nworld: {step_obstacle: {}}\n";
+
+// one terrain piece of each type, apart, and a goal: their keys' defaults for the reference
+const char* kTerrainScenario =
+    "robot: {urdf: ../models/amos2/amos2.urdf}\n"
+    "outcome: {goal: {x_min: 1.0}}\n"
+    "world: {terrain: [{type: step}, {type: stairs, distance: 2}, {type: gap, distance: 6},\n"
+    "  {type: ramp, distance: 10}, {type: box}, {type: rough, distance: 12}]}\n";
+const char* kPieceTypes[] = {"step", "stairs", "gap", "ramp", "box", "rough"};
+
+// "world.terrain[2].width" -> the doc path "world.terrain.gap.width" and its table name
+std::pair<std::string, std::string> piece_key(const std::string& path) {
+  const size_t close = path.find(']');
+  const int index = std::stoi(path.substr(14, close - 14));
+  const std::string key = path.substr(close + 2);
+  if (key == "type" || key == "friction") return {"world.terrain." + key, "world.terrain[]." + key};
+  const std::string type = kPieceTypes[index];
+  return {"world.terrain." + type + "." + key, "world.terrain[] " + type + "." + key};
+}
+
+void reference_row(std::ostringstream& o, const std::string& type, const std::string& value,
+                   const std::string& doc_path, const std::string& shown) {
+  const KeyDoc* d = find_key_doc(doc_path);
+  o << "| `" << shown << "` | " << type << " | " << (d ? d->unit : "?") << " | `" << value << "` | "
+    << (d ? d->meaning : "(undocumented)") << " |\n";
+}
+
+// the terrain pieces' keys with their defaults (not the reference scenario's placements)
+void terrain_rows(std::ostringstream& o, const KeyLog& log) {
+  std::set<std::string> seen;
+  for (const auto& e : log) {
+    if (e.path == "outcome.goal.x_min") reference_row(o, e.type, "none", e.path, e.path);
+    if (e.path.rfind("world.terrain[", 0) != 0) continue;
+    const auto [doc, shown] = piece_key(e.path);
+    if (seen.insert(shown).second) reference_row(o, e.type, e.fallback, doc, shown);
+    if (shown == "world.terrain[] rough.seed")
+      reference_row(o, "2 numbers", "[2, 2]", "world.terrain.rough.size",
+                    "world.terrain[] rough.size");
+  }
+}
 
 }  // namespace
 
@@ -348,12 +415,14 @@ std::string scenario_reference_markdown(const std::string& path) {
   std::ostringstream o;
   o << "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
   for (const auto& e : log) {
-    if (e.path.find('[') != std::string::npos) continue;
-    const KeyDoc* d = find_key_doc(e.path);
-    o << "| `" << e.path << "` | " << e.type << " | " << (d ? d->unit : "?") << " | `"
-      << (e.given ? e.value : e.fallback) << "` | " << (d ? d->meaning : "(undocumented)")
-      << " |\n";
+    if (e.path.find('[') == std::string::npos)
+      reference_row(o, e.type, e.given ? e.value : e.fallback, e.path, e.path);
   }
+  if (!path.empty()) return o.str();
+  // the goal and the terrain pieces' keys, once per type
+  KeyLog terrain;
+  parse_scenario_logged(kTerrainScenario, source, {}, &terrain);
+  terrain_rows(o, terrain);
   return o.str();
 }
 
