@@ -7,9 +7,7 @@ trials: 1
 seed: 2012
 # a higher step takes longer: 180 s leave a slow climb time to finish (the paper sweep's
 # median at 13 cm is 90 s); a trial still climbing then ends as a timeout (not a success)
-# friction_solve=lcp: measured with ode's dantzig friction bounds (the default before friction
-# was held to coulomb) and not yet re-run: pinned so the committed results are what this gives
-set: ["duration=180", world.contact.friction_solve=lcp]
+set: ["duration=180"]
 randomize:
   start_distance_m: 0.03
   lateral_offset_m: 0.03

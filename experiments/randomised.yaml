@@ -3,9 +3,6 @@
 #   amosclimb compare out/paper_sweep out/randomised
 name: randomised
 scenario: ../scenarios/step_13cm.yaml
-# measured with ode's dantzig friction bounds (the default before friction was held to
-# coulomb) and not yet re-run: pinned so that the committed results are what this gives
-set: [world.contact.friction_solve=lcp]
 heights: [0.09, 0.10, 0.11, 0.12, 0.13]
 trials: 20
 seed: 2012
