@@ -17,9 +17,9 @@
 namespace amosclimb {
 namespace {
 
-constexpr size_t kMaxContacts = 1024;     // contact points per step
-constexpr double kFrictionSlack = 0.02;   // coulomb: friction accepted up to mu x normal x 1.02
-constexpr double kFrictionSlackN = 0.01;  // ... plus this [N]
+constexpr size_t kContactsReserved = 1024;  // contact points per step held without allocating
+constexpr double kFrictionSlack = 0.02;     // coulomb: friction accepted up to mu x normal x 1.02
+constexpr double kFrictionSlackN = 0.01;    // ... plus this [N]
 // a re-solved point's friction box: along its last friction force and across it, as
 // fractions of mu x normal; the corners lie on the coulomb circle (0.98^2 + 0.2^2 = 1)
 constexpr double kAlong = 0.98;
@@ -146,8 +146,8 @@ class OdeWorld final : public WorldEngine {
     dSpaceSetCleanup(env_space, 0);
     contact_group = dJointGroupCreate(0);
     ray = dCreateRay(nullptr, 1.0);
-    contacts.reserve(kMaxContacts);
-    contact_feedback.resize(kMaxContacts);
+    contacts.reserve(kContactsReserved);
+    contact_feedback.resize(kContactsReserved);
   }
 
   void create_environment(const std::vector<Heightfield>& fields) {
@@ -311,7 +311,7 @@ class OdeWorld final : public WorldEngine {
         env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
     const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
     const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
-    for (int i = 0; i < n && contacts.size() < kMaxContacts; ++i) {
+    for (int i = 0; i < n; ++i) {
       ContactPoint p;
       p.contact.surface.mode = dContactApprox1 | dContactSoftERP | dContactSoftCFM;
       p.contact.surface.mu = mu;
@@ -334,6 +334,8 @@ class OdeWorld final : public WorldEngine {
   // bounds turned to the point's friction force, inscribed in its coulomb circle
   void make_contact_joints(bool fixed_bounds) {
     dJointGroupEmpty(contact_group);
+    // joints hold pointers into contact_feedback: grow it only while no joint exists
+    if (contact_feedback.size() < contacts.size()) contact_feedback.resize(contacts.size());
     for (size_t i = 0; i < contacts.size(); ++i) {
       ContactPoint& p = contacts[i];
       dContact c = p.contact;
