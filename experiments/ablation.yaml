@@ -2,9 +2,6 @@
 # climbing control switched off in turn (5 controllers x 5 heights x 20 trials = 500 trials).
 name: ablation
 scenario: ../scenarios/step_13cm.yaml
-# measured with ode's dantzig friction bounds (the default before friction was held to
-# coulomb) and not yet re-run: pinned so that the committed results are what this gives
-set: [world.contact.friction_solve=lcp]
 heights: [0.09, 0.10, 0.11, 0.12, 0.13]
 vary:
   variant:
