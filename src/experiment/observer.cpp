@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <initializer_list>
+#include <string>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/results.hpp"
@@ -211,27 +213,46 @@ void TrialObserver::observe_torques(const World& world) {
   }
 }
 
+namespace {
+
+// the first of `check`'s complaints about a corner of a trunk segment's boxes, or "":
+// check(segment name, corner in world coordinates) returns "" for a good corner
+template <class Check>
+std::string first_corner_missing(const RobotModel& model, const World& world,
+                                 std::initializer_list<std::pair<int, const char*>> segments,
+                                 Check check) {
+  for (const auto& [link, segment] : segments) {
+    const Pose p = world.link_pose(link);
+    for (const auto& shape : model.links[link].shapes) {
+      if (shape.type != ShapeType::kBox) continue;
+      const Vec3 half = 0.5 * shape.size;
+      for (int c = 0; c < 8; ++c) {
+        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                          (c & 4 ? 1 : -1) * half.z());
+        std::string missing = check(segment, p.apply(shape.origin.apply(corner)));
+        if (!missing.empty()) return missing;
+      }
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
 // the whole trunk (every corner of both segments) beyond the step's edge and above its top;
 // "" when it is, else what is missing
 std::string TrialObserver::trunk_missing(const World& world) const {
   const StepObstacle& s = *scenario_.step;
-  for (int link : {rear_, front_}) {
-    const Pose p = world.link_pose(link);
-    const std::string segment = link == rear_ ? "rear" : "front";
-    for (const auto& shape : model_.links[link].shapes) {
-      if (shape.type != ShapeType::kBox) continue;
-      for (int c = 0; c < 8; ++c) {
-        const Vec3 half = 0.5 * shape.size;
-        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
-                          (c & 4 ? 1 : -1) * half.z());
-        const Vec3 w = p.apply(shape.origin.apply(corner));
+  const std::string corner = first_corner_missing(
+      model_, world, {{rear_, "rear"}, {front_, "front"}},
+      [&](const char* segment, const Vec3& w) -> std::string {
         if (w.x() <= s.distance || w.x() >= s.distance + s.depth)
-          return "the " + segment + " trunk segment is not wholly over the step";
+          return std::string("the ") + segment + " trunk segment is not wholly over the step";
         if (w.z() < s.height - 0.01)
-          return "the " + segment + " trunk segment is not wholly above the top";
-      }
-    }
-  }
+          return std::string("the ") + segment + " trunk segment is not wholly above the top";
+        return "";
+      });
+  if (!corner.empty()) return corner;
   if (std::abs(pitch_deg(world)) >= 30.0 || std::abs(roll_deg(world)) >= 30.0)
     return "the trunk is tilted by 30 deg or more";
   return "";
@@ -240,20 +261,13 @@ std::string TrialObserver::trunk_missing(const World& world) const {
 // every corner of both trunk segments beyond the goal, the trunk not tilted
 std::string TrialObserver::goal_trunk_missing(const World& world) const {
   const double x_min = scenario_.outcome.goal->x_min;
-  for (int link : {rear_, front_}) {
-    const Pose p = world.link_pose(link);
-    for (const auto& shape : model_.links[link].shapes) {
-      if (shape.type != ShapeType::kBox) continue;
-      for (int c = 0; c < 8; ++c) {
-        const Vec3 half = 0.5 * shape.size;
-        const Vec3 corner((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
-                          (c & 4 ? 1 : -1) * half.z());
-        if (p.apply(shape.origin.apply(corner)).x() <= x_min)
-          return std::string("the ") + (link == rear_ ? "rear" : "front") +
-                 " trunk segment is not wholly beyond the goal";
-      }
-    }
-  }
+  const std::string corner = first_corner_missing(
+      model_, world, {{rear_, "rear"}, {front_, "front"}},
+      [&](const char* segment, const Vec3& w) -> std::string {
+        if (w.x() > x_min) return "";
+        return std::string("the ") + segment + " trunk segment is not wholly beyond the goal";
+      });
+  if (!corner.empty()) return corner;
   if (std::abs(pitch_deg(world)) >= 30.0 || std::abs(roll_deg(world)) >= 30.0)
     return "the trunk is tilted by 30 deg or more";
   return "";
