@@ -1,8 +1,8 @@
-# the reduced sweep the test suite runs through `amosclimb check` on every change
-# (9 and 11 cm: with friction held to coulomb the default model does not climb 13 cm)
+# the reduced sweep the test suite runs through `amosclimb check` on every change:
+# the paper sweep's lowest and highest step, 5 trials each
 name: ci_sweep
 scenario: ../scenarios/step_13cm.yaml
-heights: [0.09, 0.11]
+heights: [0.09, 0.13]
 trials: 5
 seed: 2012
 randomize:

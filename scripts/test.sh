@@ -3,7 +3,7 @@
 # usage: scripts/test.sh [--sanitize]
 #   --sanitize: also builds build-sanitize/ with address and undefined-behaviour sanitizers
 #   (float-cast-overflow included) and runs the suite there, less the long physics tests
-#   (Climb11cm.*, Walk.*, the ci sweep and the slurm test), with the leak suppressions of tests/sanitizer/lsan.supp
+#   (Climb13cm.*, Walk.*, the ci sweep and the slurm test), with the leak suppressions of tests/sanitizer/lsan.supp
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh --with-slurm
@@ -16,5 +16,5 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" --timeout 900 \
-    -E "^(Climb11cm|Walk)\.|ci_sweep_regression|slurm_sweep")
+    -E "^(Climb13cm|Walk)\.|ci_sweep_regression|slurm_sweep")
 fi

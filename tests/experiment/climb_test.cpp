@@ -1,6 +1,5 @@
-// the paper's fig. 5 sequence (a 13 cm climb), checked on the trace of an 11 cm climb: with
-// friction held to coulomb the default model climbs 11 cm in every trial, 13 cm in none
-// (README "How robust is the result").
+// the paper's fig. 5 sequence, checked on the trace of a 13 cm climb (with friction held to
+// coulomb and the bjc settings of README "How robust is the result").
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +22,7 @@ const ClimbTrace& climb() {
     const RobotModel m = load_urdf(test::amos2_urdf());
     // with the paper sweep's sensor noise
     const Scenario s =
-        load_scenario(test::source_path("scenarios/step_11cm.yaml"), {"sensors.noise=0.02"});
+        load_scenario(test::source_path("scenarios/step_13cm.yaml"), {"sensors.noise=0.02"});
     kEdge = s.step->distance;
     kHeight = s.step->height;
     const ClimbTrace t = test::record_trial(m, s, 1);
@@ -36,7 +35,7 @@ bool on_top(const ClimbTrace& t, size_t i, const std::string& leg) {
   return t.at(i, "foot_x_" + leg) > kEdge && t.at(i, "foot_z_" + leg) > kHeight;
 }
 
-TEST(Climb11cm, ClimbsWithinTheServoLimits) {
+TEST(Climb13cm, ClimbsWithinTheServoLimits) {
   const auto& t = climb();
   EXPECT_EQ(t.result.outcome, Outcome::kClimbed) << t.result.message;
   EXPECT_LE(t.result.max_torque_ratio, 1.0 + 1e-9);
@@ -47,7 +46,7 @@ TEST(Climb11cm, ClimbsWithinTheServoLimits) {
   EXPECT_GT(t.result.com_elevation_m, 0.10);
 }
 
-TEST(Climb11cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
+TEST(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
   const auto& t = climb();
   const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double lean = t.first([&](size_t i) { return t.at(i, "sigma_bj") > 0.1; });
@@ -59,7 +58,7 @@ TEST(Climb11cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
   EXPECT_LT(lean, front);
 }
 
-TEST(Climb11cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
+TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
   const auto& t = climb();
   const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") || on_top(t, i, "R1"); });
@@ -73,11 +72,11 @@ TEST(Climb11cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
     rearing = std::max(rearing, t.at(i, "body_angle_deg"));
   }
   EXPECT_LT(flat, 2.0);
-  // measured at 11 cm: flat 1.0 deg, rearing 3.4 deg (13 cm with lcp friction: 1.1, 8.5)
+  // measured at 13 cm: flat 1.0 deg, rearing 3.2 deg (with lcp friction and the old bjc: 1.1, 8.5)
   EXPECT_GT(rearing, flat + 2.0);
 }
 
-TEST(Climb11cm, SearchingReflexActsWhileAFrontLegLacksContact) {
+TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {
   const auto& t = climb();
   const double searching = t.first([&](size_t i) {
     return (t.at(i, "fc_L1") > 0 && t.at(i, "L1_delta_star") > 4) ||
@@ -86,7 +85,7 @@ TEST(Climb11cm, SearchingReflexActsWhileAFrontLegLacksContact) {
   EXPECT_GT(searching, 0);
 }
 
-TEST(Climb11cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
+TEST(Climb13cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
   const auto& t = climb();
   bool lifted = false;
   for (size_t i = 0; i + 2 < t.rows.size() && !lifted; ++i) {
@@ -101,7 +100,7 @@ TEST(Climb11cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
   EXPECT_TRUE(lifted);
 }
 
-TEST(Climb11cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
+TEST(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
   const auto& t = climb();
   const double middle = t.first([&](size_t i) { return on_top(t, i, "L2") || on_top(t, i, "R2"); });
   ASSERT_GT(middle, 0);

@@ -13,7 +13,7 @@ struct BjcConfig {
   double up_threshold = 0.5;      // preprocessed us that starts rearing
   double up_gain = 2.0;           // UP = max(0, up_gain * (us - up_threshold)), full lean at us 1
   double contact_lowpass = 0.8;   // fc memory so one swinging foot is not a lost contact
-  double search_threshold = 0.7;  // low-passed loss of contact that starts SD / SU
+  double search_threshold = 0.9;  // low-passed loss of contact that starts SD / SU (~0.5 s)
   double leak = 0.93;             // output self-connection: sigma(t+1) = leak sigma + (1-leak) sum
   double normalise_gain = 1.0;
 };

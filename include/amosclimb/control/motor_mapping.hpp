@@ -18,7 +18,7 @@ struct MotorMappingConfig {
   JointMap tc_hind{-35.0, 25.0};   // -60 .. -10 deg
   JointMap ctr{45.0, 15.0};        // stance 30 .. swing 60 deg (+ up)
   JointMap fti{-110.0, 5.0};       // stance -115 .. swing -105 deg (+ up)
-  JointMap bj{0.0, 45.0};          // sigma_bj -1 .. 1 -> -45 .. 45 deg (+ up)
+  JointMap bj{0.0, 30.0};          // sigma_bj -1 .. 1 -> -30 .. 30 deg (+ up), joint limit 45
 };
 
 struct PreMotor {
