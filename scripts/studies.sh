@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain ...]
-# (default: all)
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain|tuning ...]
+# (default: all but tuning, the probes that chose the bjc settings)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -70,6 +70,12 @@ for study in "${studies[@]}"; do
       keep terrain_mujoco out/terrain_mujoco
       cp out/terrain_mujoco.txt "$results/terrain_mujoco_table.txt"
       "$bin" compare out/terrain out/terrain_mujoco | tee "$results/terrain_ode_vs_mujoco.txt" ;;
+    tuning)
+      for f in experiments/tuning/bjc_*.yaml; do
+        name=$(basename "$f" .yaml)
+        rm -rf "out/tuning/$name"
+        "$bin" sweep "$f" --out "out/tuning/$name" --quiet | tee "$results/tuning/${name}_table.txt"
+      done ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac
 done
