@@ -1,5 +1,6 @@
 // amosclimb render SCENARIO.yaml --out DIR | --video F.mp4: one trial rendered off-screen to
 // numbered png frames and/or piped into ffmpeg as raw frames.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -86,7 +87,8 @@ bool have_ffmpeg() {
   return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
 }
 
-// the split of a frame's wall time; physics is the trial's time outside the frame hook
+// the split of a frame's wall time; physics is the trial's time outside the frame hook (the
+// hook takes a snapshot and waits only when the render thread is still busy)
 void print_profile(const FrameProfile& p, const CameraConfig& camera, int aa, double physics_s,
                    double wall_s) {
   const double n = p.frames > 0 ? static_cast<double>(p.frames) : 1.0;
@@ -98,8 +100,12 @@ void print_profile(const FrameProfile& p, const CameraConfig& camera, int aa, do
   std::cout << "profile: " << p.frames << " frames of " << camera.width << "x" << camera.height
             << ", aa " << aa << ", per frame:\n";
   line("physics", physics_s);
-  char shadow[64];
-  std::snprintf(shadow, sizeof shadow, ", of it %.2f ms for the shadow", 1e3 * p.shadow_s / n);
+  char shadow[128];
+  const double drawn_s = p.render_s + p.readback_s + p.overlay_s;
+  std::snprintf(shadow, sizeof shadow,
+                ", of it %.2f ms for the shadow; with read-back and overlay %.2f ms of it hidden "
+                "behind the physics",
+                1e3 * p.shadow_s / n, 1e3 * std::max(0.0, drawn_s - p.render_wait_s) / n);
   line("render", p.render_s, shadow);
   line("read-back", p.readback_s);
   line("overlay", p.overlay_s);

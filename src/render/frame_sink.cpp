@@ -1,6 +1,7 @@
-// renders each frame as the trial reaches it and hands it to the writer thread, which writes
-// the png and/or feeds ffmpeg. the newest frame is held back one step, so that the last one
-// gets the outcome in its overlay.
+// a three-stage pipeline: the trial's thread takes a snapshot of the shapes at each frame and
+// goes on with the physics; the render thread draws it and hands the image to the writer
+// thread, which writes the png and/or feeds ffmpeg. the newest image is held back one frame,
+// so that the last one gets the outcome in its overlay.
 #include "amosclimb/render/frame_sink.hpp"
 
 #include <chrono>
@@ -9,13 +10,14 @@
 #include <optional>
 
 #include "amosclimb/render/png_writer.hpp"
-#include "frame_writer.hpp"
+#include "stage.hpp"
 #include "video_pipe.hpp"
 
 namespace amosclimb {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int kQueuedScenes = 1;  // snapshots waiting for the render thread
 constexpr int kQueuedFrames = 2;  // rendered frames waiting for the writer
 
 double seconds_since(Clock::time_point start) {
@@ -34,7 +36,15 @@ std::string time_text(const std::string& name, double t) {
   return name + text;
 }
 
-struct HeldFrame {
+// what the render thread needs of one frame
+struct SceneJob {
+  std::vector<GeomView> geoms;
+  Vec3 focus = Vec3::Zero();
+  double time = 0.0;  // simulated [s]
+  long index = 0;
+};
+
+struct ImageJob {
   Image image;
   double time = 0.0;  // simulated [s]
   long index = 0;
@@ -60,24 +70,18 @@ class RenderedFrameSink : public FrameSink {
         config_(c),
         trunk_(std::max(model.link_index("trunk_rear"), 0)),
         video_(open_video(c)),
-        writer_([this](const Image& image, long index) { output(image, index); }, kQueuedFrames) {}
+        writer_([this](ImageJob& j) { output(j); }, kQueuedFrames),
+        painter_([this](SceneJob& j) { draw(j); }, kQueuedScenes) {}
 
   void write(const World& world) override {
     if (count_ == 0) renderer_.set_heightfields(heightfield_views(world));
-    Image image = renderer_.render(world.geoms(), world.link_pose(trunk_).position, "");
-    profile_.render_s += renderer_.last_times().draw_s;
-    profile_.shadow_s += renderer_.last_times().shadow_s;
-    profile_.readback_s += renderer_.last_times().readback_s;
-    // the overlay and the hand-over, less the wait for room in the queue (counted apart)
-    const auto start = Clock::now();
-    const double waited = writer_.wait_s();
-    if (held_) send(std::move(*held_), "");
-    held_ = HeldFrame{std::move(image), world.time(), count_++};
-    profile_.overlay_s += seconds_since(start) - (writer_.wait_s() - waited);
+    painter_.push(
+        SceneJob{world.geoms(), world.link_pose(trunk_).position, world.time(), count_++});
     ++profile_.frames;
   }
 
   void finish(const std::string& outcome) override {
+    painter_.finish();
     if (held_) send(std::move(*held_), "  " + outcome);
     held_.reset();
     writer_.finish();
@@ -88,32 +92,48 @@ class RenderedFrameSink : public FrameSink {
 
   FrameProfile profile() const override {
     FrameProfile p = profile_;
-    p.encode_s = writer_.encode_s();
+    p.render_wait_s = painter_.wait_s();
+    p.encode_s = writer_.work_s();
     p.encode_wait_s = writer_.wait_s();
     return p;
   }
 
  private:
-  // on the writer thread
-  void output(const Image& image, long index) {
-    if (!config_.out_dir.empty()) write_png(image, frame_path(config_.out_dir, index));
-    if (video_) video_->write(image);
+  // on the render thread
+  void draw(SceneJob& j) {
+    Image image = renderer_.render(j.geoms, j.focus, "");
+    profile_.render_s += renderer_.last_times().draw_s;
+    profile_.shadow_s += renderer_.last_times().shadow_s;
+    profile_.readback_s += renderer_.last_times().readback_s;
+    // the overlay and the hand-over, less the wait for room in the writer's queue
+    const auto start = Clock::now();
+    const double waited = writer_.wait_s();
+    if (held_) send(std::move(*held_), "");
+    held_ = ImageJob{std::move(image), j.time, j.index};
+    profile_.overlay_s += seconds_since(start) - (writer_.wait_s() - waited);
   }
 
-  void send(HeldFrame frame, const std::string& tail) {
+  // on the writer thread
+  void output(const ImageJob& j) {
+    if (!config_.out_dir.empty()) write_png(j.image, frame_path(config_.out_dir, j.index));
+    if (video_) video_->write(j.image);
+  }
+
+  void send(ImageJob frame, const std::string& tail) {
     if (config_.overlay)
       draw_overlay(frame.image, time_text(config_.name, frame.time) + tail, renderer_.palette());
-    writer_.push(std::move(frame.image), frame.index);
+    writer_.push(std::move(frame));
   }
 
   Renderer renderer_;
   FrameSinkConfig config_;
   int trunk_;
-  std::optional<HeldFrame> held_;
+  std::optional<ImageJob> held_;  // the render thread's, until painter_ has finished
   long count_ = 0;
-  FrameProfile profile_;
+  FrameProfile profile_;  // render-side fields written on the render thread
   std::unique_ptr<render::VideoPipe> video_;
-  render::FrameWriter writer_;  // last: its thread stops before the rest goes
+  render::Stage<ImageJob> writer_;
+  render::Stage<SceneJob> painter_;  // last: its thread stops first, before the writer's
 };
 
 }  // namespace

@@ -29,6 +29,7 @@ struct FrameProfile {
   double shadow_s = 0.0;       // of render_s: the light map and the shadowed redraw
   double readback_s = 0.0;     // gl buffer to rgb image
   double overlay_s = 0.0;      // the text overlay and handing the frame on
+  double render_wait_s = 0.0;  // what the trial waited for the render thread (the rest overlapped)
   double encode_s = 0.0;       // png encoding and writing (or piping), wherever it ran
   double encode_wait_s = 0.0;  // of encode_s, what the caller waited for (the rest was hidden)
 };
@@ -36,12 +37,13 @@ struct FrameProfile {
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
-  // renders the world's frame; it is written in the background, the newest one held back
+  // snapshots the world's frame; it is rendered and written in the background, the newest
+  // one held back
   virtual void write(const World& world) = 0;
   // writes the last frame with the outcome in its overlay and waits until all are written
   virtual void finish(const std::string& outcome) = 0;
   virtual long count() const = 0;
-  virtual FrameProfile profile() const = 0;
+  virtual FrameProfile profile() const = 0;  // after finish()
 };
 
 std::unique_ptr<FrameSink> make_frame_sink(const RobotModel& model, const FrameSinkConfig& config);

@@ -1,4 +1,4 @@
-#include "render/frame_writer.hpp"
+#include "render/stage.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,43 +6,51 @@
 #include <stdexcept>
 #include <vector>
 
+#include "amosclimb/render/renderer.hpp"
+
 namespace amosclimb::render {
 namespace {
 
-Image tagged(int tag) {
+struct Tagged {
+  Image image;
+  long index = 0;
+};
+using FrameWriter = Stage<Tagged>;
+
+Tagged tagged(int tag) {
   Image img;
   img.width = 1;
   img.height = 1;
   img.rgb = {static_cast<std::uint8_t>(tag), 0, 0};
-  return img;
+  return Tagged{img, tag};
 }
 
-TEST(FrameWriter, WritesEveryFrameInOrder) {
+TEST(Stage, WritesEveryFrameInOrder) {
   std::vector<long> seen;
   FrameWriter writer(
-      [&](const Image& image, long index) {
-        EXPECT_EQ(image.rgb[0], index % 256);
-        seen.push_back(index);
+      [&](Tagged& t) {
+        EXPECT_EQ(t.image.rgb[0], t.index % 256);
+        seen.push_back(t.index);
       },
       2);
-  for (int k = 0; k < 50; ++k) writer.push(tagged(k), k);
+  for (int k = 0; k < 50; ++k) writer.push(tagged(k));
   writer.finish();
   ASSERT_EQ(seen.size(), 50u);
   for (int k = 0; k < 50; ++k) EXPECT_EQ(seen[k], k);
-  EXPECT_GE(writer.encode_s(), 0.0);
+  EXPECT_GE(writer.work_s(), 0.0);
 }
 
-TEST(FrameWriter, NeverHoldsMoreThanItsCapacity) {
+TEST(Stage, NeverHoldsMoreThanItsCapacity) {
   std::atomic<int> pushed{0}, written{0};
   int most_ahead = 0;
   FrameWriter writer(
-      [&](const Image&, long) {
+      [&](Tagged&) {
         most_ahead = std::max(most_ahead, pushed.load() - written.load());
         ++written;
       },
       1);
   for (int k = 0; k < 30; ++k) {
-    writer.push(tagged(k), k);
+    writer.push(tagged(k));
     ++pushed;
   }
   writer.finish();
@@ -51,14 +59,14 @@ TEST(FrameWriter, NeverHoldsMoreThanItsCapacity) {
   EXPECT_LE(most_ahead, 3);
 }
 
-TEST(FrameWriter, AnEncodeErrorComesBackToTheCaller) {
+TEST(Stage, AnEncodeErrorComesBackToTheCaller) {
   FrameWriter writer(
-      [](const Image&, long index) {
-        if (index == 3) throw std::runtime_error("disk full");
+      [](Tagged& t) {
+        if (t.index == 3) throw std::runtime_error("disk full");
       },
       2);
   try {
-    for (int k = 0; k < 100; ++k) writer.push(tagged(k), k);
+    for (int k = 0; k < 100; ++k) writer.push(tagged(k));
     writer.finish();
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
