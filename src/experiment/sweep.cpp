@@ -129,13 +129,14 @@ class Progress {
 
   void done(const TrialSpec& spec, Outcome o) {
     ++done_;
-    if (is_success(o)) ++successes_;
+    if (o == Outcome::kClimbed) ++climbed_;
+    if (o == Outcome::kReached) ++reached_;
     if (!enabled_) return;
     const double elapsed = std::chrono::duration<double>(clock::now() - start_).count();
     const double eta = done_ ? elapsed / done_ * (total_ - done_) : 0.0;
     char line[200];
-    std::snprintf(line, sizeof line, "[%d/%d] climbed %d  eta %.0f s  last %s: %s", done_, total_,
-                  successes_, eta, spec.id().c_str(), to_string(o));
+    std::snprintf(line, sizeof line, "[%d/%d] %s  eta %.0f s  last %s: %s", done_, total_,
+                  successes().c_str(), eta, spec.id().c_str(), to_string(o));
     if (tty_) {
       std::fprintf(stderr, "\r\033[K%s", line);
       if (done_ == total_) std::fputc('\n', stderr);
@@ -146,7 +147,16 @@ class Progress {
 
  private:
   using clock = std::chrono::steady_clock;
-  int total_, done_ = 0, successes_ = 0;
+
+  // "climbed N" on a step, "reached N" on a terrain goal, both when an experiment has both
+  std::string successes() const {
+    std::string text;
+    if (climbed_ > 0 || reached_ == 0) text = "climbed " + std::to_string(climbed_);
+    if (reached_ > 0) text += (text.empty() ? "" : " ") + ("reached " + std::to_string(reached_));
+    return text;
+  }
+
+  int total_, done_ = 0, climbed_ = 0, reached_ = 0;
   bool enabled_, tty_;
   clock::time_point start_ = clock::now();
 };
