@@ -178,6 +178,14 @@ TEST(CliExperiment, ConfigFillsEveryDefault) {
   EXPECT_NE(ref.out.find("| `world.dt` | number | s | `0.01` |"), std::string::npos) << ref.out;
 }
 
+TEST(CliExperiment, ConfigFillsTheDefaultsOfListItems) {
+  // gap_08cm.yaml gives its gap's width, depth and distance only
+  const auto r = run_cli("config " + test::source_path("scenarios/gap_08cm.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* key : {"width: 0.08", "before: 1.5", "after: 1.5", "lateral: 3"})
+    EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
+}
+
 TEST(CliExperiment, BadSetNamesTheSetArgument) {
   const auto r = run_cli("config " + test::source_path("scenarios/stand.yaml") +
                          " --set controller.cpg.mi=fast");

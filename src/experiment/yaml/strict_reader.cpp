@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -431,19 +432,40 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides
 
 namespace amosclimb {
 
+namespace {
+
+// the node at a logged key's parent, made where a map is missing; list items ("terrain[2]")
+// must exist already. null when the path leads nowhere
+std::optional<YAML::Node> parent_node(YAML::Node& root, const std::vector<std::string>& parts) {
+  YAML::Node node;
+  node.reset(root);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    const std::string& part = parts[i];
+    const size_t open = part.find('[');
+    if (open == std::string::npos) {
+      YAML::Node next = node[part];
+      if (!next || next.IsNull()) node[part] = YAML::Node(YAML::NodeType::Map);
+      node.reset(node[part]);
+      continue;
+    }
+    const YAML::Node list = node[part.substr(0, open)];
+    const size_t index = std::stoul(part.substr(open + 1));
+    if (!list.IsSequence() || index >= list.size() || !list[index].IsMap()) return std::nullopt;
+    node.reset(list[index]);
+  }
+  return node;
+}
+
+}  // namespace
+
 void fill_defaults(YAML::Node& root, const KeyLog& log) {
   for (const auto& e : log) {
-    if (e.given || e.path.find('[') != std::string::npos) continue;
+    if (e.given) continue;
     std::vector<std::string> parts;
     std::stringstream ss(e.path);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-    std::vector<YAML::Node> chain{root};
-    for (size_t i = 0; i + 1 < parts.size(); ++i) {
-      YAML::Node next = chain.back()[parts[i]];
-      if (!next || next.IsNull()) chain.back()[parts[i]] = YAML::Node(YAML::NodeType::Map);
-      chain.push_back(chain.back()[parts[i]]);
-    }
-    if (!chain.back()[parts.back()]) chain.back()[parts.back()] = YAML::Load(e.value);
+    std::optional<YAML::Node> parent = parent_node(root, parts);
+    if (parent && !(*parent)[parts.back()]) (*parent)[parts.back()] = YAML::Load(e.value);
   }
 }
 
