@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain|tuning ...]
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain|figures|tuning ...]
 # (default: all but tuning, the probes that chose the bjc settings)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
@@ -10,7 +10,7 @@ bin=build/bin/amosclimb
 results=experiments/results
 mkdir -p "$results" out
 studies=("$@")
-((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines terrain)
+((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines terrain figures)
 
 # keeps a study's tables and plot: summary.csv, summary.json and its png
 keep() {
@@ -70,6 +70,15 @@ for study in "${studies[@]}"; do
       keep terrain_mujoco out/terrain_mujoco
       cp out/terrain_mujoco.txt "$results/terrain_mujoco_table.txt"
       "$bin" compare out/terrain out/terrain_mujoco | tee "$results/terrain_ode_vs_mujoco.txt" ;;
+    figures)
+      # seed 1 of the 13 cm scenario: a frame at 45 s (middle legs on top) and its fig. 5 plot
+      rm -rf out/figures && mkdir -p out/figures
+      "$bin" render scenarios/step_13cm.yaml --seed 1 --out out/figures --size 640x360 --aa 2 \
+        --fps 0.0222222 --duration 90
+      cp out/figures/frame_000001.png experiments/figures/climb_13cm.png
+      "$bin" run scenarios/step_13cm.yaml --seed 1 --trace out/figures/climb_13cm.csv
+      /usr/bin/python3 scripts/plot_trace.py out/figures/climb_13cm.csv \
+        experiments/figures/fig5_13cm.png ;;
     tuning)
       for f in experiments/tuning/bjc_*.yaml; do
         name=$(basename "$f" .yaml)
