@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 #include <string>
 
@@ -417,10 +418,22 @@ Image Renderer::Impl::read_image() const {
   return img;
 }
 
+// llvmpipe's rasteriser threads cost more than they give below about a million samples a
+// frame (measured, 13 cm climb scene, 2 cores: 640x480 6.2 ms a frame without them against
+// 7.3 with 2; 1280x720 16.0 against 16.6; 640x480 at 2x2 23.6 against 20.2). read when the
+// process makes its first context; a value the user set wins
+namespace {
+void choose_raster_threads(const CameraConfig& camera, int supersample) {
+  const double samples = 1.0 * camera.width * camera.height * supersample * supersample;
+  if (samples < 1.0e6) setenv("LP_NUM_THREADS", "0", 0);
+}
+}  // namespace
+
 Renderer::Renderer(const RobotModel& model, const CameraConfig& camera,
                    const ShadingConfig& shading, const Palette& palette) {
   render::check_shading(shading);
   render::check_camera(camera, shading.supersample);
+  choose_raster_threads(camera, shading.supersample);
   impl_ = std::make_unique<Impl>(model, camera, shading, palette);
 }
 
