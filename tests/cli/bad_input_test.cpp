@@ -76,6 +76,8 @@ const BadInput kCases[] = {
      "{D}/f.yaml:1:17: error: 'world.engine' must be one of"},
     {"engine_mujoco_ideal_servo", "world: {engine: mujoco}\nservo: {model: ideal}\n",
      "run {D}/f.yaml", "servo.model ideal: mujoco has only the torque_speed servo"},
+    {"noslip_with_ode", "world: {contact: {noslip_iterations: 10}}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:38: error: 'world.contact.noslip_iterations' is a mujoco setting"},
     {"nan", "duration: .nan\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:11: error: 'duration' must be finite"},
     {"dt_tiny", "world: {dt: 0.00001}\n", "run {D}/f.yaml",

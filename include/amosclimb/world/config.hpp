@@ -25,7 +25,8 @@ struct ContactConfig {
   double damping = 200.0;       // contact damper per contact point [N s/m]
   int max_points = 4;           // contact points per geom pair
   FrictionSolve solve = FrictionSolve::kCoulomb;
-  int solve_passes = 8;  // coulomb: at most this many solves of one step [-]
+  int solve_passes = 8;       // coulomb: at most this many solves of one step [-]
+  int noslip_iterations = 0;  // mujoco only: its noslip solver's iterations, 0 off [-]
 };
 
 struct WorldConfig {

@@ -24,6 +24,9 @@ const std::vector<KeyDoc>& key_docs() {
        "ode: coulomb (friction within mu x each contact's final normal force, re-solved) or lcp "
        "(dantzig's bounds as they fall, exceeded when normals change; the old default)"},
       {"world.contact.friction_passes", "-", "coulomb: at most this many solves of a step (2..32)"},
+      {"world.contact.noslip_iterations", "-",
+       "mujoco only: iterations of its noslip solver, which removes the soft friction's creep "
+       "(0 off)"},
       {"world.step_obstacle.height", "m", "height of the climbing step"},
       {"world.step_obstacle.distance", "m", "x of the step's front face in the world"},
       {"world.step_obstacle.width", "m", "step extent across the walking direction"},

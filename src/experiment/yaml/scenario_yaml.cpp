@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
+ContactConfig read_contact(StrictMap m, const ContactConfig& d, Engine engine) {
   ContactConfig c;
   c.friction = m.non_negative("friction", d.friction);
   c.body_friction = m.non_negative("body_friction", d.body_friction);
@@ -28,6 +28,13 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d) {
   c.solve = solve == "lcp" ? FrictionSolve::kLcp : FrictionSolve::kCoulomb;
   c.solve_passes = m.integer("friction_passes", d.solve_passes);
   if (c.solve_passes < 2 || c.solve_passes > 32) m.fail("friction_passes", "must be 2..32");
+  c.noslip_iterations = m.integer("noslip_iterations", d.noslip_iterations);
+  if (c.noslip_iterations < 0 || c.noslip_iterations > 100)
+    m.fail("noslip_iterations", "must be 0..100");
+  if (engine == Engine::kOde && c.noslip_iterations > 0) {
+    m.fail("noslip_iterations",
+           "is a mujoco setting (world.engine: mujoco); ode holds friction with friction_solve");
+  }
   m.finish();
   return c;
 }
@@ -73,7 +80,7 @@ void read_world(StrictMap m, Scenario& s) {
   w.gravity = m.vec3("gravity", w.gravity);
   w.erp = m.positive("erp", w.erp);
   w.cfm = m.positive("cfm", w.cfm);
-  w.contact = read_contact(m.map("contact"), w.contact);
+  w.contact = read_contact(m.map("contact"), w.contact, w.engine);
   int i = 0;
   for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
   if (m.has("step_obstacle")) s.step = read_step(m.map("step_obstacle"));

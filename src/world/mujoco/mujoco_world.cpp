@@ -176,7 +176,8 @@ struct MjcfBuilder {
     xml << "<mujoco model=\"" << s.model.name << "\">\n"
         << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
         << "  <option timestep=\"" << num(dt) << "\" gravity=\"" << vec_text(g)
-        << "\" integrator=\"Euler\" cone=\"pyramidal\"/>\n"
+        << "\" integrator=\"Euler\" cone=\"pyramidal\" noslip_iterations=\""
+        << s.config.contact.noslip_iterations << "\"/>\n"
         << "  <size nconmax=\"400\" njmax=\"2000\"/>\n"
         << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n";
     heightfield_assets();
