@@ -54,7 +54,10 @@ for study in "${studies[@]}"; do
       sweep robustness
       keep robustness out/robustness
       /usr/bin/python3 build/share/amosclimb/scripts/plot_cells.py out/robustness "$results/robustness.png"
-      cp out/robustness.txt "$results/robustness_table.txt" ;;
+      cp out/robustness.txt "$results/robustness_table.txt"
+      sweep body_reading
+      keep body_reading out/body_reading
+      cp out/body_reading.txt "$results/body_reading_table.txt" ;;
     engines)
       [[ -f out/paper_sweep/summary.json ]] || sweep paper_sweep
       sweep paper_sweep_mujoco
