@@ -1,25 +1,14 @@
 # beyond one step (issue 14): stairs, a gap, a ramp and rough ground, 20 randomised trials
-# each with the full reactive control and the paper sweep's randomisation. each variant
-# carries its scenario's terrain, goal and duration (scenarios/stairs_3x08cm.yaml,
-# gap_08cm.yaml, ramp_15deg.yaml, rough_2cm.yaml and terrain_mujoco.yaml: keep them in step)
+# each with the full reactive control and the paper sweep's randomisation. each variant runs
+# its own scenario file, with its terrain, goal and duration
 name: terrain
 scenario: ../scenarios/stairs_3x08cm.yaml
 vary:
   variant:
     - {name: stairs_3x08cm}
-    - name: gap_08cm
-      set:
-        - "world.terrain=[{type: gap, width: 0.08, depth: 0.10, distance: 0.75, before: 1.5, after: 1.5}]"
-        - "outcome.goal.x_min=0.88"
-        - "duration=180"
-    - name: ramp_15deg
-      set:
-        - "world.terrain=[{type: ramp, angle_deg: 15, length: 0.6, distance: 0.75, width: 3.0, top: 1.5}]"
-        - "outcome.goal.x_min=1.40"
-    - name: rough_2cm
-      set:
-        - "world.terrain=[{type: rough, amplitude: 0.02, wavelength: 0.2, seed: 1, size: [2.0, 2.0], distance: 0.5}]"
-        - "outcome.goal.x_min=1.50"
+    - {name: gap_08cm, scenario: ../scenarios/gap_08cm.yaml}
+    - {name: ramp_15deg, scenario: ../scenarios/ramp_15deg.yaml}
+    - {name: rough_2cm, scenario: ../scenarios/rough_2cm.yaml}
 trials: 20
 seed: 2012
 randomize:

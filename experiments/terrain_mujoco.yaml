@@ -1,26 +1,14 @@
 # experiments/terrain.yaml in mujoco: stairs, the gap, the ramp and rough ground (an hfield),
-# 20 randomised trials each. each variant
-# carries its scenario's terrain, goal and duration (scenarios/stairs_3x08cm.yaml,
-# gap_08cm.yaml, ramp_15deg.yaml, rough_2cm.yaml: keep the three in step); its trials draw the same values as
-# terrain.yaml's (same seed, same cells), so `amosclimb compare` pairs them
+# 20 randomised trials each, each variant on its own scenario file. its trials draw the same
+# values as terrain.yaml's (same seed, same cells), so `amosclimb compare` pairs them
 name: terrain_mujoco
 scenario: ../scenarios/stairs_3x08cm.yaml
 vary:
   variant:
     - {name: stairs_3x08cm}
-    - name: gap_08cm
-      set:
-        - "world.terrain=[{type: gap, width: 0.08, depth: 0.10, distance: 0.75, before: 1.5, after: 1.5}]"
-        - "outcome.goal.x_min=0.88"
-        - "duration=180"
-    - name: ramp_15deg
-      set:
-        - "world.terrain=[{type: ramp, angle_deg: 15, length: 0.6, distance: 0.75, width: 3.0, top: 1.5}]"
-        - "outcome.goal.x_min=1.40"
-    - name: rough_2cm
-      set:
-        - "world.terrain=[{type: rough, amplitude: 0.02, wavelength: 0.2, seed: 1, size: [2.0, 2.0], distance: 0.5}]"
-        - "outcome.goal.x_min=1.50"
+    - {name: gap_08cm, scenario: ../scenarios/gap_08cm.yaml}
+    - {name: ramp_15deg, scenario: ../scenarios/ramp_15deg.yaml}
+    - {name: rough_2cm, scenario: ../scenarios/rough_2cm.yaml}
 trials: 20
 set: ["world.engine=mujoco"]
 seed: 2012

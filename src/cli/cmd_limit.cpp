@@ -113,7 +113,7 @@ int limit(const LimitArgs& a) {
   const LimitResult r = search_limit(e.limit, targets, std::ref(runner));
   write_atomically(o.out_dir + "/limit.json", limit_result_json(r, leg));
   Experiment by_height = e;  // the summary's cells are the heights the search visited
-  by_height.factors = {Factor{kHeightKey, {}, {}}};
+  by_height.factors = {Factor{kHeightKey, {}, {}, {}}};
   finish_summary({o.out_dir}, o.out_dir, by_height);
   print_result(r, e, leg);
   std::cout << "limit: " << o.out_dir << "/limit.json\n";

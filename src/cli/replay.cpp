@@ -21,7 +21,7 @@ Replay prepare_replay(const std::string& dir, const std::string& trial) {
                         "the experiment, scenario or URDF changed since the sweep (hash " + hash +
                             ", recorded " + it->config_hash + ")"));
   }
-  return Replay{e.scenario, it->overrides, it->seed, *it};
+  return Replay{make_cell(e, it->cell).scenario, it->overrides, it->seed, *it};
 }
 
 }  // namespace amosclimb::cli

@@ -1,5 +1,6 @@
 #include "amosclimb/core/file_text.hpp"
 
+#include <filesystem>
 #include <fstream>
 
 #include "amosclimb/core/error.hpp"
@@ -17,6 +18,9 @@ std::string size_text(std::size_t bytes) {
 
 std::string read_file_bounded(const std::string& path, const std::string& kind,
                               std::size_t max_bytes, const std::string& too_large_why) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(located(path, 0, "cannot open " + kind + ": it is a directory"));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error(located(path, 0, "cannot open " + kind));
   std::string text;

@@ -80,6 +80,7 @@ std::string canonical_value(const std::string& text) {
 Cell make_cell(const Experiment& e, const Values& values) {
   Cell c;
   c.values = values;
+  c.scenario = e.scenario;
   std::string canonical;
   for (const auto& [key, value] : values) {
     canonical += key + "=" + value + ";";
@@ -88,8 +89,9 @@ Cell make_cell(const Experiment& e, const Values& values) {
     if (key == kVariantKey && f) {
       const auto it = std::find(f->values.begin(), f->values.end(), value);
       if (it != f->values.end()) {
-        const auto& sets = f->sets[it - f->values.begin()];
-        c.overrides.insert(c.overrides.end(), sets.begin(), sets.end());
+        const size_t i = static_cast<size_t>(it - f->values.begin());
+        c.overrides.insert(c.overrides.end(), f->sets[i].begin(), f->sets[i].end());
+        if (i < f->scenarios.size() && !f->scenarios[i].empty()) c.scenario = f->scenarios[i];
       }
     } else {
       c.overrides.push_back(key + "=" + value);

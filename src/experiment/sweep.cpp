@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -50,7 +51,7 @@ std::string trial_path(const std::string& dir, const TrialSpec& s) {
 // everything a worker needs, prepared once in the parent and inherited by fork
 struct SweepContext {
   const Experiment& experiment;
-  std::string scenario_text;
+  std::map<std::string, std::string> scenario_text;  // by path: the experiment's and variants'
   RobotModel model;
   std::string hash;
 };
@@ -77,7 +78,8 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
                              const SweepOptions& o) {
   int code = 0;
   try {
-    const Scenario s = parse_scenario(ctx.scenario_text, ctx.experiment.scenario, spec.overrides);
+    const std::string& path = spec.cell.scenario;
+    const Scenario s = parse_scenario(ctx.scenario_text.at(path), path, spec.overrides);
     TrialHooks hooks;
     hooks.max_wall_s = o.max_wall_s;
     const TrialResult r = run_trial(ctx.model, s, spec.seed, hooks);
@@ -270,14 +272,24 @@ void write_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
+std::string experiment_hash(const Experiment& e, const std::string& scenario_texts,
                             const std::string& urdf_text) {
-  return fnv1a(e.canonical + "\n--\n" + scenario_text + "\n--\n" + urdf_text);
+  return fnv1a(e.canonical + "\n--\n" + scenario_texts + "\n--\n" + urdf_text);
+}
+
+std::string scenario_texts(const Experiment& e) {
+  std::string text = read_text(e.scenario);
+  for (const Factor& f : e.factors) {
+    for (const std::string& path : f.scenarios) {
+      if (!path.empty()) text += "\n--\n" + read_text(path);
+    }
+  }
+  return text;
 }
 
 std::string experiment_hash(const Experiment& e) {
   const Scenario s = load_scenario(e.scenario, e.overrides);
-  return experiment_hash(e, read_text(e.scenario), read_text(s.robot.urdf));
+  return experiment_hash(e, scenario_texts(e), read_text(s.robot.urdf));
 }
 
 namespace {
@@ -327,8 +339,21 @@ SweepReport run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo
 SweepContext make_context(const Experiment& e) {
   const std::string scenario_text = read_text(e.scenario);
   const Scenario probe = parse_scenario(scenario_text, e.scenario, e.overrides);
-  SweepContext ctx{e, scenario_text, load_urdf(probe.robot.urdf), ""};
-  ctx.hash = experiment_hash(e, scenario_text, read_text(probe.robot.urdf));
+  SweepContext ctx{e, {{e.scenario, scenario_text}}, load_urdf(probe.robot.urdf), ""};
+  for (const Factor& f : e.factors) {
+    for (const std::string& path : f.scenarios) {
+      if (path.empty() || ctx.scenario_text.count(path)) continue;
+      ctx.scenario_text[path] = read_text(path);
+      // one experiment, one robot: the model is loaded once, before the workers fork
+      const Scenario own = parse_scenario(ctx.scenario_text[path], path, e.overrides);
+      if (fs::weakly_canonical(own.robot.urdf) != fs::weakly_canonical(probe.robot.urdf)) {
+        throw Error(located(e.source, 0,
+                            "variant scenario " + path + " uses another urdf (" + own.robot.urdf +
+                                "); an experiment runs one robot"));
+      }
+    }
+  }
+  ctx.hash = experiment_hash(e, scenario_texts(e), read_text(probe.robot.urdf));
   return ctx;
 }
 

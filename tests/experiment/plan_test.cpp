@@ -93,6 +93,39 @@ TEST(Plan, VariantsAreNamedOverrideSets) {
   EXPECT_TRUE(cells[0].overrides.empty());
 }
 
+TEST(Plan, AVariantCanRunItsOwnScenarioFile) {
+  const std::string gap = test::source_path("scenarios/gap_08cm.yaml");
+  const Experiment e =
+      load_experiment(write_experiment("variant_scenario",
+                                       "trials: 2\nvary:\n  variant:\n    - {name: step}\n"
+                                       "    - {name: gap, scenario: " +
+                                           gap + ", set: [duration=60]}\n"));
+  const auto cells = expand_cells(e);
+  ASSERT_EQ(cells.size(), 2u);
+  EXPECT_EQ(cells[0].scenario, e.scenario);
+  EXPECT_EQ(cells[1].scenario, gap);
+  EXPECT_EQ(cells[1].overrides, (std::vector<std::string>{"duration=60"}));
+  // the seeds come from the cell's values, not from which file it runs
+  const Experiment plain =
+      load_experiment(write_experiment("variant_plain",
+                                       "trials: 2\nvary:\n  variant:\n    - {name: step}\n"
+                                       "    - {name: gap, set: [duration=60]}\n"));
+  EXPECT_EQ(seeds_by_id(e), seeds_by_id(plain));
+}
+
+TEST(Plan, AMissingVariantScenarioIsNamed) {
+  try {
+    load_experiment(write_experiment(
+        "variant_missing", "vary:\n  variant:\n    - {name: a, scenario: nowhere.yaml}\n"));
+    FAIL() << "no error";
+  } catch (const Error& err) {
+    EXPECT_NE(std::string(err.what()).find("'vary.variant[0].scenario'"), std::string::npos)
+        << err.what();
+    EXPECT_NE(std::string(err.what()).find("nowhere.yaml' does not exist"), std::string::npos)
+        << err.what();
+  }
+}
+
 // moments of 10^4 draws of each distribution
 TEST(Distributions, MomentsMatch) {
   const auto moments = [](const Distribution& d) {

@@ -24,6 +24,8 @@ struct Factor {
   std::string key;
   std::vector<std::string> values;
   std::vector<std::vector<std::string>> sets;  // variant: the overrides of each value
+  std::vector<std::string>
+      scenarios;  // variant: each value's own scenario file, "" = the experiment's
 };
 
 // a per-trial distribution of one value
@@ -98,6 +100,7 @@ struct Cell {
   std::vector<std::string> overrides;
   std::string label;      // part of trial ids: "h0.130" or "variant-no_bjc_friction0.8"
   std::uint64_t key = 0;  // hash of the values: the cell's part of every trial seed
+  std::string scenario;   // resolved path of the scenario file this cell runs
 };
 
 std::vector<Cell> expand_cells(const Experiment& e);

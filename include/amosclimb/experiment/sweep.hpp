@@ -34,11 +34,14 @@ struct SweepReport {
   std::vector<std::string> errors;
 };
 
-// the hash of everything that decides a trial: experiment, scenario and urdf texts
-std::string experiment_hash(const Experiment& e, const std::string& scenario_text,
+// the hash of everything that decides a trial: experiment, scenario(s) and urdf texts;
+// scenario_texts: the experiment's scenario, then each variant's own (scenario_texts())
+std::string experiment_hash(const Experiment& e, const std::string& scenario_texts,
                             const std::string& urdf_text);
-// the same, reading the experiment's scenario and its urdf from disk
+// the same, reading the scenarios and the urdf from disk
 std::string experiment_hash(const Experiment& e);
+// the experiment's scenario text, then each variant scenario's after a separator
+std::string scenario_texts(const Experiment& e);
 
 // runs the experiment's share of trials
 SweepReport run_sweep(const Experiment& e, const SweepOptions& o);

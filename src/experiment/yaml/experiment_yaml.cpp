@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
 #include "amosclimb/experiment/experiment.hpp"
 #include "strict_reader.hpp"
 
@@ -21,12 +22,17 @@ struct ScenarioProbe {
   const Experiment& e;
   std::string text;
 
+  // path: a variant's own scenario file instead of the experiment's
   void check(const std::vector<std::string>& extra, const StrictMap& m, const YAML::Node& node,
-             const std::string& what) const {
+             const std::string& what, const std::string& path = "") const {
     std::vector<std::string> o = e.overrides;
     o.insert(o.end(), extra.begin(), extra.end());
     try {
-      parse_scenario(text, e.scenario, o);
+      if (path.empty()) {
+        parse_scenario(text, e.scenario, o);
+      } else {
+        parse_scenario(read_text_file(path, "scenario"), path, o);
+      }
     } catch (const Error& err) {
       std::string msg = err.what();
       const auto pos = msg.find("error: ");
@@ -77,7 +83,17 @@ std::vector<std::string> read_values(const StrictMap& m, const YAML::Node& n,
   return values;
 }
 
-// vary: {variant: [{name, set: [...]}, ...]}
+// a variant's own scenario file, relative to the experiment's; "" when it has none
+std::string variant_scenario(StrictMap& v) {
+  const std::string given = v.text("scenario", "");
+  if (given.empty()) return "";
+  const auto base = std::filesystem::path(v.file()).parent_path();
+  const std::string path = (base / given).lexically_normal().string();
+  if (!std::filesystem::exists(path)) v.fail("scenario", "'" + path + "' does not exist");
+  return path;
+}
+
+// vary: {variant: [{name, scenario, set: [...]}, ...]}
 Factor read_variants(const StrictMap& m, const YAML::Node& n, const ScenarioProbe& probe) {
   Factor f;
   f.key = kVariantKey;
@@ -95,10 +111,12 @@ Factor read_variants(const StrictMap& m, const YAML::Node& n, const ScenarioProb
       if (!s.IsScalar()) throw Error(m.location(s) + "error: 'set' entries must be KEY=VALUE");
       sets.push_back(s.Scalar());
     }
+    const std::string scenario = variant_scenario(v);
     v.finish();
-    probe.check(sets, m, item, "variant '" + name + "'");
+    probe.check(sets, m, item, "variant '" + name + "'", scenario);
     f.values.push_back(name);
     f.sets.push_back(sets);
+    f.scenarios.push_back(scenario);
   }
   return f;
 }
@@ -114,7 +132,7 @@ std::vector<Factor> read_vary(const StrictMap& top, const ScenarioProbe& probe) 
       factors.push_back(read_variants(top, kv.second, probe));
       continue;
     }
-    Factor f{key, read_values(top, kv.second, key), {}};
+    Factor f{key, read_values(top, kv.second, key), {}, {}};
     for (const auto& v : f.values)
       probe.check({key + "=" + v}, top, kv.first, "'vary." + key + "'");
     factors.push_back(f);

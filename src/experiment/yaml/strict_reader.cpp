@@ -388,11 +388,8 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
 }
 
 std::string read_text_file(const std::string& path, const std::string& what) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the " + what + " file"));
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return read_file_bounded(path, "the " + what + " file", kMaxYamlBytes,
+                           "not a scenario or experiment");
 }
 
 YAML::Node load_yaml_file(const std::string& path) {
