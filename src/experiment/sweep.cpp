@@ -18,10 +18,10 @@
 #include <memory>
 #include <optional>
 #include <set>
-#include <sstream>
 #include <thread>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
 
@@ -30,12 +30,9 @@ namespace fs = std::filesystem;
 namespace amosclimb {
 namespace {
 
+// scenarios, urdfs and trial records: each a few kilobytes
 std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the file"));
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
+  return read_file_bounded(path, "the file", 64u << 20, "not an input or a trial record");
 }
 
 std::string fnv1a(const std::string& text) {

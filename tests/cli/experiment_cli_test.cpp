@@ -179,10 +179,14 @@ TEST(CliExperiment, ConfigFillsEveryDefault) {
 }
 
 TEST(CliExperiment, ConfigFillsTheDefaultsOfListItems) {
-  // gap_08cm.yaml gives its gap's width, depth and distance only
-  const auto r = run_cli("config " + test::source_path("scenarios/gap_08cm.yaml"));
+  // a gap that gives its width only: every other key of the piece comes from the defaults
+  const std::string path = test::temp_dir("config_list_items") + "/gap.yaml";
+  test::write_file(path, "robot: {urdf: " + test::amos2_urdf() +
+                             "}\nworld:\n  terrain:\n    - {type: gap, width: 0.12}\n");
+  const auto r = run_cli("config " + path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* key : {"width: 0.08", "before: 1.5", "after: 1.5", "lateral: 3"})
+  for (const char* key :
+       {"width: 0.12", "depth: 0.1", "distance: 0.75", "before: 1.5", "after: 1.5", "lateral: 3"})
     EXPECT_NE(r.out.find(key), std::string::npos) << key << "\n" << r.out;
 }
 

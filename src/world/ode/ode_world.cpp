@@ -407,14 +407,12 @@ class OdeWorld final : public WorldEngine {
     }
     if (config.contact.solve == FrictionSolve::kCoulomb) save_bodies();
     dWorldStep(world, config.dt);
-    ++solves;
     if (config.contact.solve != FrictionSolve::kCoulomb) return;
     for (int pass = 1; pass < config.contact.solve_passes; ++pass) {
       if (!tighten_friction_bounds()) return;
       restore_bodies();
       make_contact_joints(true);
       dWorldStep(world, config.dt);
-      ++solves;
     }
   }
 
@@ -545,7 +543,6 @@ class OdeWorld final : public WorldEngine {
     return best;
   }
 
-  std::uint64_t solves = 0;  // dWorldStep calls
   double collision_s = 0.0, solver_s = 0.0;
 };
 
