@@ -1,8 +1,11 @@
-// png encoding and decoding with libpng; errors come back through setjmp as a message.
+// png files: written as chunks around a libdeflate zlib stream, read with libpng (whose errors
+// come back through setjmp as a message).
 #include "amosclimb/render/png_writer.hpp"
 
+#include <libdeflate.h>
 #include <png.h>
 
+#include <array>
 #include <cerrno>
 #include <csetjmp>
 #include <cstdio>
@@ -29,12 +32,6 @@ void on_png_error(png_structp png, png_const_charp message) {
 
 void on_png_warning(png_structp, png_const_charp) {}
 
-struct WriteHandles {
-  png_structp png = nullptr;
-  png_infop info = nullptr;
-  ~WriteHandles() { png_destroy_write_struct(&png, &info); }
-};
-
 struct ReadHandles {
   png_structp png = nullptr;
   png_infop info = nullptr;
@@ -50,19 +47,61 @@ std::vector<png_bytep> row_pointers(const Image& image) {
   return rows;
 }
 
-// no objects with destructors live in this frame, so the longjmp back here is safe
-bool encode(png_structp png, png_infop info, std::FILE* f, const Image& image, png_bytep* rows) {
-  if (setjmp(png_jmpbuf(png))) return false;
-  png_init_io(png, f);
-  png_set_compression_level(png, 1);
-  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_NONE);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width),
-               static_cast<png_uint_32>(image.height), 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
-  return true;
+struct CompressorFree {
+  void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
+};
+
+// level 1: the fastest; each thread keeps its own compressor (about 0.5 MB)
+libdeflate_compressor* compressor() {
+  thread_local std::unique_ptr<libdeflate_compressor, CompressorFree> c(
+      libdeflate_alloc_compressor(1));
+  if (!c) throw Error("png: error: cannot allocate a libdeflate compressor");
+  return c.get();
+}
+
+void put_u32(std::vector<std::uint8_t>& out, std::uint32_t v) {
+  for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<std::uint8_t>(v >> shift));
+}
+
+// length, type, data, crc of type and data
+void put_chunk(std::vector<std::uint8_t>& out, const char* type, const std::uint8_t* data,
+               size_t size) {
+  put_u32(out, static_cast<std::uint32_t>(size));
+  const size_t type_at = out.size();
+  out.insert(out.end(), type, type + 4);
+  out.insert(out.end(), data, data + size);
+  put_u32(out, libdeflate_crc32(0, out.data() + type_at, size + 4));
+}
+
+// the rows, each behind its filter byte (0: none), as one zlib stream
+std::vector<std::uint8_t> compressed_rows(const Image& image) {
+  const size_t row = static_cast<size_t>(image.width) * 3;
+  std::vector<std::uint8_t> raw(static_cast<size_t>(image.height) * (row + 1), 0);
+  for (int y = 0; y < image.height; ++y)
+    std::memcpy(&raw[y * (row + 1) + 1], &image.rgb[y * row], row);
+  libdeflate_compressor* c = compressor();
+  std::vector<std::uint8_t> z(libdeflate_zlib_compress_bound(c, raw.size()));
+  const size_t n = libdeflate_zlib_compress(c, raw.data(), raw.size(), z.data(), z.size());
+  if (n == 0) throw Error("png: error: libdeflate could not compress the rows");
+  z.resize(n);
+  return z;
+}
+
+// the whole file in memory: signature, IHDR (8-bit rgb), IDAT, IEND
+std::vector<std::uint8_t> png_bytes(const Image& image) {
+  static constexpr std::array<std::uint8_t, 8> kSignature = {0x89, 'P',  'N',  'G',
+                                                             '\r', '\n', 0x1a, '\n'};
+  std::vector<std::uint8_t> header;
+  put_u32(header, static_cast<std::uint32_t>(image.width));
+  put_u32(header, static_cast<std::uint32_t>(image.height));
+  header.insert(header.end(), {8, 2, 0, 0, 0});  // depth, rgb, deflate, filters, no interlace
+  const std::vector<std::uint8_t> z = compressed_rows(image);
+  std::vector<std::uint8_t> out(kSignature.begin(), kSignature.end());
+  out.reserve(z.size() + 64);
+  put_chunk(out, "IHDR", header.data(), header.size());
+  put_chunk(out, "IDAT", z.data(), z.size());
+  put_chunk(out, "IEND", nullptr, 0);
+  return out;
 }
 
 // the header, with transforms that give 8-bit rgb whatever the file holds
@@ -100,20 +139,15 @@ void check_image(const Image& image, const std::string& path) {
 
 void write_png(const Image& image, const std::string& path) {
   check_image(image, path);
+  const std::vector<std::uint8_t> bytes = png_bytes(image);
   const std::string tmp = path + ".tmp";
   File f(std::fopen(tmp.c_str(), "wb"));
   if (!f) throw Error(tmp + ": error: cannot write: " + std::strerror(errno));
-  std::string message;
-  WriteHandles h;
-  h.png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &message, on_png_error, on_png_warning);
-  if (h.png) h.info = png_create_info_struct(h.png);
-  if (!h.png || !h.info) throw Error(tmp + ": error: cannot start libpng");
-  std::vector<png_bytep> rows = row_pointers(image);
-  const bool ok = encode(h.png, h.info, f.get(), image, rows.data());
+  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f.get()) == bytes.size();
   const bool closed = std::fclose(f.release()) == 0;
-  if (!ok || !closed) {
+  if (!written || !closed) {
     std::remove(tmp.c_str());
-    throw Error(tmp + ": error: png write failed" + (message.empty() ? "" : ": " + message));
+    throw Error(tmp + ": error: png write failed: " + std::strerror(errno));
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     std::remove(tmp.c_str());
