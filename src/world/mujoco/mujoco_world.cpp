@@ -20,6 +20,12 @@ namespace {
 
 constexpr int kEnvGroup = 1;  // geom group of the ground and obstacles, the only ones rays see
 
+// mujoco's buffers: contacts and constraint rows. the most seen in any scenario is 19 contacts
+// and 76 rows (rough ground); mujoco sizes its stack as about 5 rows^2, which at the earlier
+// 2000 rows was 164 MB, zeroed for every trial (0.3-0.4 s of a 1 s trial)
+constexpr int kMaxContacts = 100;
+constexpr int kMaxRows = 500;
+
 [[noreturn]] void mujoco_failure(const char* msg) {
   std::fprintf(stderr, "amosclimb: error: mujoco gave up (%s)\n", msg);
   std::fflush(nullptr);
@@ -178,7 +184,7 @@ struct MjcfBuilder {
         << "  <option timestep=\"" << num(dt) << "\" gravity=\"" << vec_text(g)
         << "\" integrator=\"Euler\" cone=\"pyramidal\" noslip_iterations=\""
         << s.config.contact.noslip_iterations << "\"/>\n"
-        << "  <size nconmax=\"400\" njmax=\"2000\"/>\n"
+        << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxRows << "\"/>\n"
         << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n";
     heightfield_assets();
     xml << "  <worldbody>\n"
@@ -484,10 +490,11 @@ class MujocoWorld final : public WorldEngine {
     }
   }
 
+  // a full contact or constraint buffer drops contacts: the trial's physics is no longer whole
   bool healthy() const {
-    if (d_->warning[mjWARN_BADQACC].number > 0 || d_->warning[mjWARN_BADQPOS].number > 0 ||
-        d_->warning[mjWARN_BADQVEL].number > 0)
-      return false;
+    for (const mjtWarning w :
+         {mjWARN_BADQACC, mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_CONTACTFULL, mjWARN_CNSTRFULL})
+      if (d_->warning[w].number > 0) return false;
     for (int i = 0; i < m_->nv; ++i)
       if (!std::isfinite(d_->qvel[i]) || std::abs(d_->qvel[i]) > 1000.0) return false;
     for (int i = 0; i < m_->nq; ++i)
