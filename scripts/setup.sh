@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # installs the Debian packages amosclimb needs, then configures and builds it (Release).
-# usage: scripts/setup.sh [--with-slurm] [--with-fuzz] [--no-build]   (as root on Debian 12;
+# usage: scripts/setup.sh [--with-slurm] [--with-fuzz] [--with-ffmpeg] [--no-build]   (as root on Debian 12;
 # idempotent)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,6 +12,7 @@ for option in "$@"; do
   case $option in
     --with-slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
     --with-fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    --with-ffmpeg) packages+=(ffmpeg) ;;
     --no-build) ;;
     *) echo "setup.sh: unknown option $option" >&2; exit 2 ;;
   esac

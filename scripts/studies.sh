@@ -63,7 +63,12 @@ for study in "${studies[@]}"; do
       sweep paper_sweep_mujoco
       keep paper_sweep_mujoco out/paper_sweep_mujoco
       cp out/paper_sweep_mujoco.txt "$results/paper_sweep_mujoco_table.txt"
-      "$bin" compare out/paper_sweep out/paper_sweep_mujoco | tee "$results/ode_vs_mujoco.txt" ;;
+      "$bin" compare out/paper_sweep out/paper_sweep_mujoco | tee "$results/ode_vs_mujoco.txt"
+      sweep mujoco_sensitivity
+      keep mujoco_sensitivity out/mujoco_sensitivity
+      cp out/mujoco_sensitivity.txt "$results/mujoco_sensitivity_table.txt"
+      sweep mujoco_noslip
+      cp out/mujoco_noslip.txt "$results/mujoco_noslip_table.txt" ;;
     terrain)
       sweep terrain
       keep terrain out/terrain

@@ -6,7 +6,8 @@
 #   (Climb13cm.*, Walk.*, the ci sweep and the slurm test), with the leak suppressions of tests/sanitizer/lsan.supp
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup.sh --with-slurm
+# ffmpeg: so the `render --video` tests run instead of skipping
+scripts/setup.sh --with-slurm --with-ffmpeg
 (cd build && ctest --output-on-failure -j "$(nproc)" --timeout 600)
 if [[ "${1:-}" == "--sanitize" ]]; then
   cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo \

@@ -14,6 +14,10 @@ const char* to_string(ServoModel m) {
   return m == ServoModel::kIdeal ? "ideal" : "torque_speed";
 }
 
+const char* to_string(FrictionCone c) {
+  return c == FrictionCone::kElliptic ? "elliptic" : "pyramidal";
+}
+
 const char* to_string(FrictionSolve f) {
   return f == FrictionSolve::kLcp ? "lcp" : "coulomb";
 }

@@ -142,6 +142,47 @@ StepResponse step_response(Engine e) {
   return r;
 }
 
+// the robot standing under gravity tilted 38.7 deg towards x and y at once (tangential load
+// 0.8 of the normal, on mu 1.0): the largest drift of a foot's link over 1 s, after 1 s
+double tilted_foot_drift(WorldConfig c) {
+  const double tilt = std::atan(0.8), g = 9.81;
+  c.gravity = Vec3(g * std::sin(tilt) / std::sqrt(2.0), g * std::sin(tilt) / std::sqrt(2.0),
+                   -g * std::cos(tilt));
+  const auto w = test::standing_world({}, c);
+  const RobotModel& m = test::amos2();
+  test::settle(*w, 1.0);
+  std::vector<Vec3> start;
+  for (int leg = 0; leg < kLegs; ++leg)
+    start.push_back(w->link_com(m.link_index(std::string(leg_name(leg)) + "_tibia")));
+  test::settle(*w, 1.0);
+  double drift = 0.0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const Vec3 d = w->link_com(m.link_index(std::string(leg_name(leg)) + "_tibia")) - start[leg];
+    drift = std::max(drift, std::hypot(d.x(), d.y()));
+  }
+  return drift;
+}
+
+// mujoco's default mapping holds the coulomb circle as ode does: a load of 0.8 mu between the
+// contact frame's axes holds still (under 1 mm in 1 s); the pyramid (mu / sqrt 2 there) lets
+// the feet slide, the soft constraint lets them creep
+TEST_F(BothEngines, HoldTheCoulombCircle) {
+  WorldConfig pyramid = on(Engine::kMujoco), soft = on(Engine::kMujoco);
+  pyramid.contact.cone = FrictionCone::kPyramidal;
+  soft.contact.noslip_iterations = 0;
+  const double ode = tilted_foot_drift(on(Engine::kOde));
+  const double held = tilted_foot_drift(on(Engine::kMujoco));
+  const double slid = tilted_foot_drift(pyramid);
+  const double crept = tilted_foot_drift(soft);
+  // measured: ode 0.006 mm, held 0.0000 mm, pyramid 1.37 m, soft 11.8 mm
+  RecordProperty("drift_mm", std::to_string(1e3 * ode) + " " + std::to_string(1e3 * held) + " " +
+                                 std::to_string(1e3 * slid) + " " + std::to_string(1e3 * crept));
+  EXPECT_LT(ode, 0.001);
+  EXPECT_LT(held, 0.001);
+  EXPECT_GT(slid, 0.01);
+  EXPECT_GT(crept, 0.001);
+}
+
 TEST_F(BothEngines, AgreeOnAThirtyDegreeServoStep) {
   const StepResponse ode = step_response(Engine::kOde), mj = step_response(Engine::kMujoco);
   RecordProperty("rise_ode_s", std::to_string(ode.rise_s));

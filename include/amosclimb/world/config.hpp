@@ -18,6 +18,12 @@ enum class FrictionSolve {
   kLcp,      // ode's dantzig bounds as they fall: mu x the normal force found mid-pivot
 };
 
+// mujoco's friction cone (README "Two engines")
+enum class FrictionCone {
+  kPyramidal,  // four edges at mu along the contact frame's axes, mu / sqrt 2 between them
+  kElliptic,   // the coulomb circle, as ode's coulomb solve holds it
+};
+
 struct ContactConfig {
   double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
   double body_friction = 0.35;  // mu cap for the smooth trunk and leg shells on anything [-]
@@ -25,8 +31,11 @@ struct ContactConfig {
   double damping = 200.0;       // contact damper per contact point [N s/m]
   int max_points = 4;           // contact points per geom pair
   FrictionSolve solve = FrictionSolve::kCoulomb;
-  int solve_passes = 8;       // coulomb: at most this many solves of one step [-]
-  int noslip_iterations = 0;  // mujoco only: its noslip solver's iterations, 0 off [-]
+  int solve_passes = 8;  // coulomb: at most this many solves of one step [-]
+  // mujoco only: the coulomb circle held without the soft constraint's creep, the law ode's
+  // coulomb solve holds (README "Two engines")
+  int noslip_iterations = 10;  // its noslip solver's iterations, 0 off [-]
+  FrictionCone cone = FrictionCone::kElliptic;
 };
 
 struct WorldConfig {
@@ -86,5 +95,6 @@ const char* to_string(StepMethod m);
 const char* to_string(Engine e);
 const char* to_string(ServoModel m);
 const char* to_string(FrictionSolve f);
+const char* to_string(FrictionCone c);
 
 }  // namespace amosclimb

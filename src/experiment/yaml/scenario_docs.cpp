@@ -26,7 +26,10 @@ const std::vector<KeyDoc>& key_docs() {
       {"world.contact.friction_passes", "-", "coulomb: at most this many solves of a step (2..32)"},
       {"world.contact.noslip_iterations", "-",
        "mujoco only: iterations of its noslip solver, which removes the soft friction's creep "
-       "(0 off)"},
+       "(mujoco's default 10; 0 off, mujoco's own default; ode: 0)"},
+      {"world.contact.cone", "-",
+       "mujoco only: its friction cone, elliptic (the Coulomb circle, as ode's coulomb solve "
+       "holds it) or pyramidal (mu along the contact frame's axes, mu / sqrt 2 between them)"},
       {"world.step_obstacle.height", "m", "height of the climbing step"},
       {"world.step_obstacle.distance", "m", "x of the step's front face in the world"},
       {"world.step_obstacle.width", "m", "step extent across the walking direction"},

@@ -28,12 +28,20 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d, Engine engine) {
   c.solve = solve == "lcp" ? FrictionSolve::kLcp : FrictionSolve::kCoulomb;
   c.solve_passes = m.integer("friction_passes", d.solve_passes);
   if (c.solve_passes < 2 || c.solve_passes > 32) m.fail("friction_passes", "must be 2..32");
-  c.noslip_iterations = m.integer("noslip_iterations", d.noslip_iterations);
+  // the two mujoco keys: ode has no noslip pass (0) and holds the circle by friction_solve
+  const bool ode = engine == Engine::kOde;
+  c.noslip_iterations = m.integer("noslip_iterations", ode ? 0 : d.noslip_iterations);
   if (c.noslip_iterations < 0 || c.noslip_iterations > 100)
     m.fail("noslip_iterations", "must be 0..100");
-  if (engine == Engine::kOde && c.noslip_iterations > 0) {
+  if (ode && c.noslip_iterations > 0) {
     m.fail("noslip_iterations",
            "is a mujoco setting (world.engine: mujoco); ode holds friction with friction_solve");
+  }
+  const std::string cone = m.choice("cone", to_string(d.cone), {"pyramidal", "elliptic"});
+  c.cone = cone == "elliptic" ? FrictionCone::kElliptic : FrictionCone::kPyramidal;
+  if (ode && c.cone != FrictionCone::kElliptic) {
+    m.fail("cone",
+           "is a mujoco setting (world.engine: mujoco); ode's friction is set by friction_solve");
   }
   m.finish();
   return c;
