@@ -68,7 +68,9 @@ for study in "${studies[@]}"; do
       keep mujoco_sensitivity out/mujoco_sensitivity
       cp out/mujoco_sensitivity.txt "$results/mujoco_sensitivity_table.txt"
       sweep mujoco_noslip
-      cp out/mujoco_noslip.txt "$results/mujoco_noslip_table.txt" ;;
+      cp out/mujoco_noslip.txt "$results/mujoco_noslip_table.txt"
+      sweep mujoco_sensitivity_coulomb
+      cp out/mujoco_sensitivity_coulomb.txt "$results/mujoco_sensitivity_coulomb_table.txt" ;;
     terrain)
       sweep terrain
       keep terrain out/terrain
