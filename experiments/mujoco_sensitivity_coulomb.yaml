@@ -10,8 +10,9 @@ vary:
     - {name: coulomb}
     # the trunk and leg shells (nominal 0.35): near-frictionless
     - {name: coulomb_shell_mu_0.05, set: [world.contact.body_friction=0.05]}
-    # stiffer contacts (nominal 20,000 N/m per point)
+    # stiffer and softer contacts (nominal 20,000 N/m per point)
     - {name: coulomb_stiffness_x2, set: [scale.contact_stiffness=2]}
+    - {name: coulomb_stiffness_x0.5, set: [scale.contact_stiffness=0.5]}
     # the rubber feet at 2.0 on ground and step (nominal 1.0 and 1.5)
     - {name: coulomb_foot_mu_2.0,
        set: [world.contact.friction=2.0, world.step_obstacle.friction=2.0]}
