@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # installs the Debian packages amosclimb needs, then configures and builds it (Release).
-# usage: scripts/setup.sh [--with-slurm] [--with-fuzz] [--with-ffmpeg] [--no-build]   (as root on Debian 12;
-# idempotent)
+# usage: scripts/setup.sh [--with-slurm] [--with-fuzz] [--with-ffmpeg] [--no-build]
+# (as root on Debian 12; idempotent)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 

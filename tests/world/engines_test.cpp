@@ -149,15 +149,16 @@ double tilted_foot_drift(WorldConfig c) {
   c.gravity = Vec3(g * std::sin(tilt) / std::sqrt(2.0), g * std::sin(tilt) / std::sqrt(2.0),
                    -g * std::cos(tilt));
   const auto w = test::standing_world({}, c);
-  const RobotModel& m = test::amos2();
+  const auto tibia = [&](int leg) {
+    return w->link_com(test::amos2().link_index(std::string(leg_name(leg)) + "_tibia"));
+  };
   test::settle(*w, 1.0);
   std::vector<Vec3> start;
-  for (int leg = 0; leg < kLegs; ++leg)
-    start.push_back(w->link_com(m.link_index(std::string(leg_name(leg)) + "_tibia")));
+  for (int leg = 0; leg < kLegs; ++leg) start.push_back(tibia(leg));
   test::settle(*w, 1.0);
   double drift = 0.0;
   for (int leg = 0; leg < kLegs; ++leg) {
-    const Vec3 d = w->link_com(m.link_index(std::string(leg_name(leg)) + "_tibia")) - start[leg];
+    const Vec3 d = tibia(leg) - start[leg];
     drift = std::max(drift, std::hypot(d.x(), d.y()));
   }
   return drift;
