@@ -70,7 +70,9 @@ for study in "${studies[@]}"; do
       sweep mujoco_noslip
       cp out/mujoco_noslip.txt "$results/mujoco_noslip_table.txt"
       sweep mujoco_sensitivity_coulomb
-      cp out/mujoco_sensitivity_coulomb.txt "$results/mujoco_sensitivity_coulomb_table.txt" ;;
+      cp out/mujoco_sensitivity_coulomb.txt "$results/mujoco_sensitivity_coulomb_table.txt"
+      sweep mujoco_spring_mass
+      cp out/mujoco_spring_mass.txt "$results/mujoco_spring_mass_table.txt" ;;
     terrain)
       sweep terrain
       keep terrain out/terrain

@@ -445,6 +445,11 @@ void TrialObserver::state_names(std::vector<std::string>& n) {
     n.push_back(std::string("foot_z_") + leg_name(leg));
     n.push_back(std::string("ft_") + leg_name(leg));  // friction force [N]
   }
+  // normal and friction force on the shells: each trunk segment, then all legs' [N]
+  for (const char* k : {"fn_trunk_rear", "ft_trunk_rear", "fn_trunk_front", "ft_trunk_front",
+                        "fn_leg_shells", "ft_leg_shells"}) {
+    n.emplace_back(k);
+  }
 }
 
 void TrialObserver::state_values(const World& world, std::vector<double>& v) const {
@@ -468,6 +473,20 @@ void TrialObserver::state_values(const World& world, std::vector<double>& v) con
     v.push_back(foot.z());
     v.push_back(world.shape_tangential_force(tib, foot_shapes_[leg]));
   }
+  std::pair<double, double> legs{0.0, 0.0};
+  for (size_t l = 0; l < model_.links.size(); ++l) {
+    if (static_cast<int>(l) == rear_ || static_cast<int>(l) == front_) continue;
+    const auto f = world.shell_forces(static_cast<int>(l));
+    legs.first += f.first;
+    legs.second += f.second;
+  }
+  for (const int seg : {rear_, front_}) {
+    const auto f = world.shell_forces(seg);
+    v.push_back(f.first);
+    v.push_back(f.second);
+  }
+  v.push_back(legs.first);
+  v.push_back(legs.second);
 }
 
 }  // namespace amosclimb

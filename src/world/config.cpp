@@ -18,6 +18,18 @@ const char* to_string(FrictionCone c) {
   return c == FrictionCone::kElliptic ? "elliptic" : "pyramidal";
 }
 
+const char* to_string(SpringMass s) {
+  switch (s) {
+    case SpringMass::kBody:
+      return "body";
+    case SpringMass::kBodyShells:
+      return "body_shells";
+    case SpringMass::kFootShare:
+      break;
+  }
+  return "foot_share";
+}
+
 const char* to_string(FrictionSolve f) {
   return f == FrictionSolve::kLcp ? "lcp" : "coulomb";
 }

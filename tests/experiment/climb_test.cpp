@@ -76,6 +76,29 @@ TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
   EXPECT_GT(rearing, flat + 2.0);
 }
 
+// the rear segment's belly meets the edge only once the front feet are on top, slides over it
+// within the shells' coulomb cone (mu 0.35), and carries nothing at the end
+TEST(Climb13cm, TheRearBellyRidesTheEdgeWithinTheShellsFriction) {
+  const auto& t = climb();
+  const double front = t.first([&](size_t i) { return on_top(t, i, "L1") && on_top(t, i, "R1"); });
+  const double belly = t.first([&](size_t i) { return t.at(i, "fn_trunk_rear") > 1.0; });
+  ASSERT_GT(front, 0);
+  ASSERT_GT(belly, 0);
+  EXPECT_GT(belly, front);
+  double worst = 0.0, excess = -1.0;
+  for (size_t i = 0; i < t.rows.size(); ++i) {
+    const double fn = t.at(i, "fn_trunk_rear"), ft = t.at(i, "ft_trunk_rear");
+    if (fn <= 1.0) continue;
+    worst = std::max(worst, ft / fn);
+    // the coulomb solve's acceptance: mu x 1.02 x normal + 0.01 N per point, up to 4 points
+    excess = std::max(excess, ft - (0.35 * 1.02 * fn + 4 * 0.01));
+  }
+  EXPECT_GT(worst, 0.3);  // it slides at the cone
+  EXPECT_LE(excess, 0.0);
+  const size_t last = t.rows.size() - 1;
+  EXPECT_LT(t.at(last, "fn_trunk_rear") + t.at(last, "fn_trunk_front"), 1.0);
+}
+
 TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {
   const auto& t = climb();
   const double searching = t.first([&](size_t i) {

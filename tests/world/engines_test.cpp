@@ -114,6 +114,63 @@ TEST_F(BothEngines, ReadTheSameSensors) {
   EXPECT_GT(frames[0].us[0], 0.0);  // the wall is in range
 }
 
+// the trunk's shells in the standing world's stance: lowest z and x-y footprint [m]
+struct Belly {
+  double z = 1e9, x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+};
+
+Belly trunk_belly(const RobotModel& m, double base_z) {
+  const auto poses = m.link_poses(test::stance_angles(m));
+  Belly b;
+  for (const char* name : {"trunk_rear", "trunk_front"}) {
+    const int l = m.link_index(name);
+    for (const Shape& s : m.links[l].shapes) {
+      if (s.type != ShapeType::kBox) continue;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 corner(0.5 * s.size.x() * (k & 1 ? 1 : -1), 0.5 * s.size.y() * (k & 2 ? 1 : -1),
+                          0.5 * s.size.z() * (k & 4 ? 1 : -1));
+        const Vec3 p = poses[l].apply(s.origin.apply(corner));
+        b.z = std::min(b.z, p.z() + base_z);
+        b.x0 = std::min(b.x0, p.x()), b.x1 = std::max(b.x1, p.x());
+        b.y0 = std::min(b.y0, p.y()), b.y1 = std::max(b.y1, p.y());
+      }
+    }
+  }
+  return b;
+}
+
+// a block 1 mm below the standing belly, then every foot lifted: the two trunk segments'
+// shells carry the robot's weight, and the feet nothing, in both engines
+TEST_F(BothEngines, CarryTheRobotOnItsBellyShells) {
+  const RobotModel& m = test::amos2();
+  const double base_z = test::standing_world()->link_pose(0).position.z();
+  const Belly b = trunk_belly(m, base_z - m.link_poses(test::stance_angles(m))[0].position.z());
+  BoxObstacle block;  // 1 cm inside the footprint
+  block.size = Vec3(b.x1 - b.x0 - 0.02, b.y1 - b.y0 - 0.02, b.z - 0.001);
+  block.center = Vec3(0.5 * (b.x0 + b.x1), 0.5 * (b.y0 + b.y1), 0.5 * block.size.z());
+  const double weight = m.total_mass() * 9.81;
+  for (Engine e : {Engine::kOde, Engine::kMujoco}) {
+    const auto w = test::standing_world({block}, on(e));
+    auto targets = test::stance_angles(m);
+    for (int leg = 0; leg < kLegs; ++leg)
+      targets[m.joint_index(leg_name(leg) + std::string("_CTr"))] += 0.5;
+    w->set_targets(targets);
+    test::settle(*w, 1.5);
+    double shells = 0.0, feet = 0.0;
+    for (size_t l = 0; l < m.links.size(); ++l) {
+      shells += w->shell_forces(static_cast<int>(l)).first;
+      for (const Shape& s : m.links[l].shapes)
+        if (s.type == ShapeType::kSphere)
+          feet += w->shape_normal_force(static_cast<int>(l), s.name);
+    }
+    const double trunk = w->shell_forces(m.link_index("trunk_rear")).first +
+                         w->shell_forces(m.link_index("trunk_front")).first;
+    EXPECT_NEAR(trunk, weight, 0.03 * weight) << to_string(e);
+    EXPECT_NEAR(shells, trunk, 1e-9) << to_string(e) << ": a leg shell touches";
+    EXPECT_NEAR(feet, 0.0, 1e-9) << to_string(e);
+  }
+}
+
 struct StepResponse {
   double rise_s = -1;      // 10 % to 90 % of a 30 deg step [s]
   double final_error = 0;  // after 0.5 s [rad]

@@ -24,6 +24,14 @@ enum class FrictionCone {
   kElliptic,   // the coulomb circle, as ode's coulomb solve holds it
 };
 
+// mujoco only: the mass through which ode's spring and damper per point become mujoco's
+// acceleration-law solref (README "Two engines")
+enum class SpringMass {
+  kFootShare,   // every pair: the weight one foot carries (total / 6), same frequency and damping
+  kBody,        // every pair: its robot body's effective mass, the same N/m and N s/m as ode
+  kBodyShells,  // the feet by the foot share, every other shape by its body's effective mass
+};
+
 struct ContactConfig {
   double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
   double body_friction = 0.35;  // mu cap for the smooth trunk and leg shells on anything [-]
@@ -36,11 +44,15 @@ struct ContactConfig {
   // coulomb solve holds (README "Two engines")
   int noslip_iterations = 10;  // its noslip solver's iterations, 0 off [-]
   FrictionCone cone = FrictionCone::kElliptic;
+  SpringMass spring_mass = SpringMass::kFootShare;
 };
 
 struct WorldConfig {
   Engine engine = Engine::kOde;
   double dt = 0.01;  // physics step [s]
+  // mujoco only: its own step at most, dt in equal substeps [s]; from 3.3 ms up the standing
+  // robot rings and the servo law slips, 2.5 ms is no faster on a climb (README "Two engines")
+  double mujoco_substep = 0.002;
   StepMethod step = StepMethod::kWorldStep;
   int quickstep_iterations = 20;
   Vec3 gravity = Vec3(0, 0, -9.81);  // [m/s^2]
@@ -96,5 +108,6 @@ const char* to_string(Engine e);
 const char* to_string(ServoModel m);
 const char* to_string(FrictionSolve f);
 const char* to_string(FrictionCone c);
+const char* to_string(SpringMass s);
 
 }  // namespace amosclimb

@@ -63,6 +63,8 @@ class World {
   double shape_normal_force(int link, const std::string& shape) const;
   // friction force on it: the sum of the contact points' tangential force magnitudes [N]
   double shape_tangential_force(int link, const std::string& shape) const;
+  // normal and friction force on a link's shells (every shape but its feet) [N]
+  std::pair<double, double> shell_forces(int link) const;
   unsigned link_contacts(int link) const;  // ContactFlags of the last step
   // lowest point of a link's sphere shapes relative to the ground below it [m] (negative = sunk)
   double sphere_clearance(int link) const;

@@ -9,6 +9,9 @@ const std::vector<KeyDoc>& key_docs() {
       {"duration", "s", "simulated time of a trial"},
       {"world.engine", "-", "physics engine: ode (the default) or mujoco (the cross-check)"},
       {"world.dt", "s", "physics step (at most 0.02)"},
+      {"world.mujoco_substep", "s",
+       "mujoco only: its own step at most (dt in equal substeps; from 3.3 ms up the standing "
+       "robot rings and the servo law slips)"},
       {"world.step", "-",
        "ODE stepper: worldstep (exact LCP, the default) or quickstep (iterative)"},
       {"world.quickstep_iterations", "-", "iterations of quickstep"},
@@ -30,6 +33,11 @@ const std::vector<KeyDoc>& key_docs() {
       {"world.contact.cone", "-",
        "mujoco only: its friction cone, elliptic (the Coulomb circle, as ode's coulomb solve "
        "holds it) or pyramidal (mu along the contact frame's axes, mu / sqrt 2 between them)"},
+      {"world.contact.spring_mass", "-",
+       "mujoco only: the mass that turns stiffness and damping into mujoco's acceleration-law "
+       "solref: foot_share (every pair: the weight one foot carries, the same frequency and "
+       "damping ratio), body (every pair: its body's effective mass, the same N/m and N s/m, "
+       "damping capped at 1 / substep for stability) or body_shells (feet by the foot share)"},
       {"world.step_obstacle.height", "m", "height of the climbing step"},
       {"world.step_obstacle.distance", "m", "x of the step's front face in the world"},
       {"world.step_obstacle.width", "m", "step extent across the walking direction"},

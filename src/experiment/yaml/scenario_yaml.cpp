@@ -28,7 +28,7 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d, Engine engine) {
   c.solve = solve == "lcp" ? FrictionSolve::kLcp : FrictionSolve::kCoulomb;
   c.solve_passes = m.integer("friction_passes", d.solve_passes);
   if (c.solve_passes < 2 || c.solve_passes > 32) m.fail("friction_passes", "must be 2..32");
-  // the two mujoco keys: ode has no noslip pass (0) and holds the circle by friction_solve
+  // the mujoco keys: ode has no noslip pass (0) and holds the circle by friction_solve
   const bool ode = engine == Engine::kOde;
   c.noslip_iterations = m.integer("noslip_iterations", ode ? 0 : d.noslip_iterations);
   if (c.noslip_iterations < 0 || c.noslip_iterations > 100)
@@ -42,6 +42,15 @@ ContactConfig read_contact(StrictMap m, const ContactConfig& d, Engine engine) {
   if (ode && c.cone != FrictionCone::kElliptic) {
     m.fail("cone",
            "is a mujoco setting (world.engine: mujoco); ode's friction is set by friction_solve");
+  }
+  const std::string spring =
+      m.choice("spring_mass", to_string(d.spring_mass), {"foot_share", "body", "body_shells"});
+  c.spring_mass = spring == "body"          ? SpringMass::kBody
+                  : spring == "body_shells" ? SpringMass::kBodyShells
+                                            : SpringMass::kFootShare;
+  if (ode && c.spring_mass != SpringMass::kFootShare) {
+    m.fail("spring_mass",
+           "is a mujoco setting (world.engine: mujoco); ode's spring is per metre already");
   }
   m.finish();
   return c;
@@ -80,6 +89,11 @@ void read_world(StrictMap m, Scenario& s) {
     m.fail("engine", "mujoco: this build has no MuJoCo (install libmujoco-dev and rebuild)");
   w.dt = m.positive("dt", w.dt);
   if (w.dt > 0.02 || w.dt < 1e-4) m.fail("dt", "must be 0.0001..0.02 s");
+  if (w.engine == Engine::kOde && m.has("mujoco_substep"))
+    m.fail("mujoco_substep", "is a mujoco setting (world.engine: mujoco); ode steps by dt");
+  w.mujoco_substep = m.positive("mujoco_substep", w.mujoco_substep);
+  if (w.mujoco_substep > 0.02 || w.mujoco_substep < 1e-4)
+    m.fail("mujoco_substep", "must be 0.0001..0.02 s");
   w.step = m.choice("step", "worldstep", {"worldstep", "quickstep"}) == "quickstep"
                ? StepMethod::kQuickStep
                : StepMethod::kWorldStep;

@@ -220,8 +220,10 @@ class MujocoWorld final : public WorldEngine {
     if (servo_.model != ServoModel::kTorqueSpeed)
       throw Error("servo.model " + std::string(to_string(servo_.model)) +
                   ": mujoco has only the torque_speed servo (use world.engine ode)");
-    substeps_ = std::max(1, static_cast<int>(std::ceil(config_.dt / kMaxStep - 1e-9)));
+    substeps_ =
+        std::max(1, static_cast<int>(std::ceil(config_.dt / config_.mujoco_substep - 1e-9)));
     load(MjcfBuilder{s, {}, {}}.build(config_.dt / substeps_));
+    set_body_springs();
     set_heights(s.heightfields);
     place(s.base, s.angles);
     targets_.assign(model_.joints.size(), 0.0);
@@ -307,8 +309,23 @@ class MujocoWorld final : public WorldEngine {
   }
 
  private:
-  // mujoco's own step at most [s]: the standing robot rings at 2.5 ms and up (README)
-  static constexpr double kMaxStep = 0.002;
+  // spring_mass body(_shells): each pair's solref in mujoco's direct form (-k', -c'), whose
+  // spring is k' times the contact's effective mass; that mass is mujoco's own (the robot
+  // body's translational invweight0, the world's is 0), so the pair is ode's k N/m and c N s/m.
+  // the damping is capped at 1 / substep, past which an explicit damper overshoots
+  void set_body_springs() {
+    const SpringMass mode = config_.contact.spring_mass;
+    if (mode == SpringMass::kFootShare) return;
+    for (int p = 0; p < m_->npair; ++p) {
+      const int g = geom_link_[m_->pair_geom1[p]] >= 0 ? m_->pair_geom1[p] : m_->pair_geom2[p];
+      const Shape& shape = model_.links[geom_link_[g]].shapes[geom_shape_[g]];
+      if (mode == SpringMass::kBodyShells && shape.type == ShapeType::kSphere) continue;
+      const double inv_mass = m_->body_invweight0[2 * m_->geom_bodyid[g]];
+      m_->pair_solref[mjNREF * p] = -config_.contact.stiffness * inv_mass;
+      m_->pair_solref[mjNREF * p + 1] =
+          -std::min(config_.contact.damping * inv_mass, 1.0 / m_->opt.timestep);
+    }
+  }
 
   // mujoco's rows run along +y like ours; its samples are fractions of the elevation scale
   void set_heights(const std::vector<Heightfield>& fields) {
@@ -461,7 +478,6 @@ class MujocoWorld final : public WorldEngine {
       const int link = geom_link_[robot], shape = geom_shape_[robot];
       if (link < 0) continue;
       flags_[link] |= env == ground_ ? kTouchGround : kTouchObstacle;
-      if (model_.links[link].shapes[shape].type != ShapeType::kSphere) continue;
       mjtNum f[6];
       mj_contactForce(m_, d_, i, f);
       force_[link][shape] += weight * std::abs(f[0]);

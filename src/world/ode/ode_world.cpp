@@ -67,8 +67,8 @@ struct ContactPoint {
   double mu = 0.0;                                         // coulomb coefficient of the pair [-]
   double bound = std::numeric_limits<double>::infinity();  // friction force bound [N]
   bool robot_is_1 = true;
-  Vec3 fdir = Vec3::UnitX();            // direction of the friction force found last [-]
-  int foot_link = -1, foot_shape = -1;  // a rubber foot's, whose forces are read out
+  Vec3 fdir = Vec3::UnitX();  // direction of the friction force found last [-]
+  int link = -1, shape = -1;  // the robot shape it touches, whose forces are read out
 };
 
 // a body's state, to solve one step again
@@ -322,10 +322,8 @@ class OdeWorld final : public WorldEngine {
       p.body2 = dGeomGetBody(b);
       p.mu = mu;
       p.robot_is_1 = robot_is_1;
-      if (foot) {
-        p.foot_link = robot->link;
-        p.foot_shape = robot->shape;
-      }
+      p.link = robot->link;
+      p.shape = robot->shape;
       contacts.push_back(p);
     }
   }
@@ -446,17 +444,16 @@ class OdeWorld final : public WorldEngine {
     }
   }
 
-  void read_foot_forces() {
+  void read_shape_forces() {
     for (auto& forces : shape_force) std::fill(forces.begin(), forces.end(), 0.0);
     for (auto& forces : shape_tangential) std::fill(forces.begin(), forces.end(), 0.0);
     for (size_t i = 0; i < contacts.size(); ++i) {
       const ContactPoint& r = contacts[i];
-      if (r.foot_link < 0) continue;
       const Vec3 f = contact_force(i);
       const Vec3 n = to_vec(r.contact.geom.normal);
       const double normal = f.dot(n);
-      shape_force[r.foot_link][r.foot_shape] += std::abs(normal);
-      shape_tangential[r.foot_link][r.foot_shape] += (f - normal * n).norm();
+      shape_force[r.link][r.shape] += std::abs(normal);
+      shape_tangential[r.link][r.shape] += (f - normal * n).norm();
     }
   }
 
@@ -487,7 +484,7 @@ class OdeWorld final : public WorldEngine {
     const auto t2 = clock::now();
     collision_s += std::chrono::duration<double>(t1 - t0).count();
     solver_s += std::chrono::duration<double>(t2 - t1).count();
-    read_foot_forces();
+    read_shape_forces();
     read_joint_torques();
     dJointGroupEmpty(contact_group);
     time_s += config.dt;
