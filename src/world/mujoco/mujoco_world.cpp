@@ -400,7 +400,7 @@ class MujocoWorld final : public WorldEngine {
     }
   }
 
-  static constexpr int kMaxPasses = 6;
+  static constexpr int kMaxPasses = 8;
 
   void plan_servos() {
     for (size_t j = 0; j < joint_.size(); ++j) {
@@ -423,18 +423,25 @@ class MujocoWorld final : public WorldEngine {
 
   // after a pass, a motor whose outcome contradicts its mode switches: on its line but past
   // its bound -> at the bound in that direction; at its bound where the line asks for less ->
-  // on the line. each motor switches at most twice a substep, so the passes end
+  // on the line. coupled through the contacts, a motor can cycle between the two; from its
+  // third switch on it stays at the bound and lowers it to what the line asks, so its torque
+  // never passes the line or the bound (the true answer is the kink between them)
   bool switch_contradicted_modes() {
     bool changed = false;
     for (size_t j = 0; j < joint_.size(); ++j) {
-      if (switches_[j] >= 2) continue;
       const double on_line = line_[j] * (command_[j] - d_->qvel[dof_[j]]);
-      const bool within = std::abs(on_line) <= bound_[j] * (1 + 1e-9);
-      int wanted = mode_[j];
-      if (mode_[j] == 0 && !within) wanted = on_line > 0 ? 1 : -1;
-      if (mode_[j] != 0 && on_line * mode_[j] < bound_[j]) wanted = 0;
-      if (wanted == mode_[j]) continue;
-      mode_[j] = wanted;
+      if (mode_[j] == 0) {
+        if (std::abs(on_line) <= bound_[j] * (1 + 1e-9)) continue;
+        mode_[j] = on_line > 0 ? 1 : -1;
+      } else {
+        const double asked = on_line * mode_[j];
+        if (asked >= bound_[j] * (1 - 1e-9)) continue;
+        if (switches_[j] < 2) {
+          mode_[j] = 0;
+        } else {
+          bound_[j] = std::max(0.0, asked);
+        }
+      }
       ++switches_[j];
       changed = true;
     }
