@@ -262,13 +262,15 @@ TEST_F(BothEngines, MujocoClimbsNineCentimetres) {
 }
 
 // the servo's line and bound hold in mujoco through a 13 cm climb, where a motor coupled
-// through the contacts (the backbone) can cycle between its modes: before it settled such a
-// motor at the bound, this climb's motors drove 4.80 W, past the line's peak of 4.47 W
+// through the contacts (the backbone) can cycle between its modes. left at its bound, such a
+// motor drove 4.80 W in this climb, past the line's peak of 4.47 W; held below the kink (its
+// bound lowered to the line's ask) the trial was stuck; solved for the kink it climbs (93 s)
 TEST_F(BothEngines, MujocoServoStaysWithinItsLineThroughAClimb) {
   const Scenario s = mujoco_scenario("step_13cm.yaml");
   const TrialResult r = run_trial(test::amos2(), s, 1);
   EXPECT_LE(r.max_drive_power_w, 1.05 * 2.9 * 6.16 / 4);  // stall x no-load / 4, 5 %
   EXPECT_LE(r.max_torque_ratio, 1.0 + 1e-9);
+  EXPECT_EQ(r.outcome, Outcome::kClimbed) << r.reason;
 }
 
 TEST_F(BothEngines, MujocoReplayIsBitExact) {

@@ -240,6 +240,9 @@ class MujocoWorld final : public WorldEngine {
     bound_.assign(model_.joints.size(), 0.0);
     mode_.assign(model_.joints.size(), 0);
     switches_.assign(model_.joints.size(), 0);
+    limit_.assign(model_.joints.size(), 0.0);
+    over_.assign(model_.joints.size(), {-1.0, 0.0});
+    under_.assign(model_.joints.size(), {-1.0, 0.0});
   }
 
   ~MujocoWorld() override {
@@ -398,6 +401,10 @@ class MujocoWorld final : public WorldEngine {
       if (pass == kMaxPasses || !switch_contradicted_modes()) break;
       restore_state();
     }
+    if (!settle_below_the_line()) return;
+    restore_state();
+    for (size_t j = 0; j < joint_.size(); ++j) apply_mode(j);
+    mj_step(m_, d_);
   }
 
   static constexpr int kMaxPasses = 8;
@@ -408,10 +415,12 @@ class MujocoWorld final : public WorldEngine {
       const MotorSetting ms =
           servo_motor(targets_[j], angle, model_.joints[j], servo_, m_->opt.timestep);
       command_[j] = ms.velocity;
-      bound_[j] = ms.max_torque;
+      bound_[j] = limit_[j] = ms.max_torque;
       const double drive = line_[j] * (ms.velocity - omega);
       mode_[j] = std::abs(drive) <= bound_[j] ? 0 : (drive > 0 ? 1 : -1);
       switches_[j] = 0;
+      over_[j] = {-1.0, 0.0};
+      under_[j] = {-1.0, 0.0};
     }
   }
 
@@ -424,8 +433,8 @@ class MujocoWorld final : public WorldEngine {
   // after a pass, a motor whose outcome contradicts its mode switches: on its line but past
   // its bound -> at the bound in that direction; at its bound where the line asks for less ->
   // on the line. coupled through the contacts, a motor can cycle between the two; from its
-  // third switch on it stays at the bound and lowers it to what the line asks, so its torque
-  // never passes the line or the bound (the true answer is the kink between them)
+  // third switch on it stays a torque source and its torque is solved for the kink where it
+  // equals what its line asks (settle)
   bool switch_contradicted_modes() {
     bool changed = false;
     for (size_t j = 0; j < joint_.size(); ++j) {
@@ -433,20 +442,51 @@ class MujocoWorld final : public WorldEngine {
       if (mode_[j] == 0) {
         if (std::abs(on_line) <= bound_[j] * (1 + 1e-9)) continue;
         mode_[j] = on_line > 0 ? 1 : -1;
-      } else {
-        const double asked = on_line * mode_[j];
-        if (asked >= bound_[j] * (1 - 1e-9)) continue;
-        if (switches_[j] < 2) {
-          mode_[j] = 0;
-        } else {
-          bound_[j] = std::max(0.0, asked);
-        }
+      } else if (switches_[j] < 2) {
+        if (on_line * mode_[j] >= bound_[j] * (1 - 1e-9)) continue;
+        mode_[j] = 0;
+      } else if (!settle(j, on_line * mode_[j])) {
+        continue;
       }
       ++switches_[j];
       changed = true;
     }
     return changed;
   }
+
+  // a settling motor applied bound_ and its line asked `asked` (both along its mode): the
+  // excess bound_ - asked rises with the torque, so torques over and under the line bracket
+  // the kink, and a secant between them finds it (one step if the substep is linear in it);
+  // at the limit and asked for more is consistent too. false when nothing is to change
+  bool settle(size_t j, double asked) {
+    const double tau = bound_[j], excess = tau - asked, tol = kSettleTolerance * limit_[j];
+    if (std::abs(excess) <= tol || (excess < 0 && tau >= limit_[j] * (1 - 1e-9))) return false;
+    (excess > 0 ? over_[j] : under_[j]) = {tau, excess};
+    const auto [hi, g_hi] = over_[j];
+    const auto [lo, g_lo] = under_[j];
+    if (hi >= 0 && lo >= 0) {
+      bound_[j] = lo - g_lo * (hi - lo) / (g_hi - g_lo);
+    } else {
+      bound_[j] = std::clamp(asked, 0.0, limit_[j]);
+    }
+    return true;
+  }
+
+  // passes used up with a settling motor still over its line: step once more at the highest
+  // torque found under it, so no motor ends past its line. true if that step is needed
+  bool settle_below_the_line() {
+    bool needed = false;
+    for (size_t j = 0; j < joint_.size(); ++j) {
+      if (mode_[j] == 0 || switches_[j] < 3 || under_[j].first < 0) continue;
+      const double asked = line_[j] * (command_[j] - d_->qvel[dof_[j]]) * mode_[j];
+      if (bound_[j] - asked <= kSettleTolerance * limit_[j]) continue;
+      bound_[j] = under_[j].first;
+      needed = true;
+    }
+    return needed;
+  }
+
+  static constexpr double kSettleTolerance = 1e-4;  // of the motor's bound [-]
 
   void save_state() {
     saved_time_ = d_->time;
@@ -538,6 +578,9 @@ class MujocoWorld final : public WorldEngine {
   std::vector<double> command_, bound_;  // this substep's velocity [rad/s] and torque bound [N m]
   std::vector<int> mode_;                // 0 on the line, +-1 at the bound
   std::vector<int> switches_;            // mode changes of each motor in this substep
+  std::vector<double> limit_;            // this substep's torque bound before settling [N m]
+  // a settling motor's torques found over and under its line, with their excess [N m]
+  std::vector<std::pair<double, double>> over_, under_;
   std::vector<double> saved_qpos_, saved_qvel_, saved_warm_;
   double saved_time_ = 0.0;
   std::vector<std::vector<double>> force_, tangential_;
