@@ -50,8 +50,8 @@ struct ContactConfig {
 struct WorldConfig {
   Engine engine = Engine::kOde;
   double dt = 0.01;  // physics step [s]
-  // mujoco only: its own step at most, dt in equal substeps [s]; from 3.3 ms up the standing
-  // robot rings and the servo law slips, 2.5 ms is no faster on a climb (README "Two engines")
+  // mujoco only: its own step at most, dt in equal substeps [s]; from 2.5 ms up the standing
+  // robot drifts and the 13 cm climb fails (README "Two engines")
   double mujoco_substep = 0.002;
   StepMethod step = StepMethod::kWorldStep;
   int quickstep_iterations = 20;

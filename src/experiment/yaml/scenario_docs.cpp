@@ -10,8 +10,8 @@ const std::vector<KeyDoc>& key_docs() {
       {"world.engine", "-", "physics engine: ode (the default) or mujoco (the cross-check)"},
       {"world.dt", "s", "physics step (at most 0.02)"},
       {"world.mujoco_substep", "s",
-       "mujoco only: its own step at most (dt in equal substeps; from 3.3 ms up the standing "
-       "robot rings and the servo law slips)"},
+       "mujoco only: its own step at most (dt in equal substeps; from 2.5 ms up the standing "
+       "robot drifts and the 13 cm climb fails)"},
       {"world.step", "-",
        "ODE stepper: worldstep (exact LCP, the default) or quickstep (iterative)"},
       {"world.quickstep_iterations", "-", "iterations of quickstep"},
