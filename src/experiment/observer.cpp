@@ -473,20 +473,17 @@ void TrialObserver::state_values(const World& world, std::vector<double>& v) con
     v.push_back(foot.z());
     v.push_back(world.shape_tangential_force(tib, foot_shapes_[leg]));
   }
-  std::pair<double, double> legs{0.0, 0.0};
-  for (size_t l = 0; l < model_.links.size(); ++l) {
-    if (static_cast<int>(l) == rear_ || static_cast<int>(l) == front_) continue;
-    const auto f = world.shell_forces(static_cast<int>(l));
-    legs.first += f.first;
-    legs.second += f.second;
+  ShellForce legs;
+  for (int l = 0; l < static_cast<int>(model_.links.size()); ++l) {
+    if (l == rear_ || l == front_) continue;
+    const ShellForce f = world.shell_forces(l);
+    legs.normal += f.normal;
+    legs.friction += f.friction;
   }
-  for (const int seg : {rear_, front_}) {
-    const auto f = world.shell_forces(seg);
-    v.push_back(f.first);
-    v.push_back(f.second);
+  for (const ShellForce& f : {world.shell_forces(rear_), world.shell_forces(front_), legs}) {
+    v.push_back(f.normal);
+    v.push_back(f.friction);
   }
-  v.push_back(legs.first);
-  v.push_back(legs.second);
 }
 
 }  // namespace amosclimb

@@ -143,13 +143,13 @@ double World::shape_tangential_force(int link, const std::string& shape) const {
   return k < 0 ? 0.0 : impl_->engine->shape_tangential_force(link, k);
 }
 
-std::pair<double, double> World::shell_forces(int link) const {
-  std::pair<double, double> sum{0.0, 0.0};
+ShellForce World::shell_forces(int link) const {
+  ShellForce sum;
   const auto& shapes = impl_->model.links[link].shapes;
   for (size_t k = 0; k < shapes.size(); ++k) {
     if (shapes[k].type == ShapeType::kSphere) continue;
-    sum.first += impl_->engine->shape_normal_force(link, static_cast<int>(k));
-    sum.second += impl_->engine->shape_tangential_force(link, static_cast<int>(k));
+    sum.normal += impl_->engine->shape_normal_force(link, static_cast<int>(k));
+    sum.friction += impl_->engine->shape_tangential_force(link, static_cast<int>(k));
   }
   return sum;
 }

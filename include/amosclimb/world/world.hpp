@@ -30,6 +30,12 @@ enum ContactFlags : unsigned { kTouchGround = 1u, kTouchObstacle = 2u };
 // whether this build can step the engine (mujoco is optional at build time)
 bool engine_available(Engine engine);
 
+// contact force on a group of shapes, summed over their contact points [N]
+struct ShellForce {
+  double normal = 0.0;
+  double friction = 0.0;  // the tangential force magnitudes
+};
+
 class World {
  public:
   World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
@@ -63,8 +69,8 @@ class World {
   double shape_normal_force(int link, const std::string& shape) const;
   // friction force on it: the sum of the contact points' tangential force magnitudes [N]
   double shape_tangential_force(int link, const std::string& shape) const;
-  // normal and friction force on a link's shells (every shape but its feet) [N]
-  std::pair<double, double> shell_forces(int link) const;
+  // the force on a link's shells (every shape but its feet) over the last step
+  ShellForce shell_forces(int link) const;
   unsigned link_contacts(int link) const;  // ContactFlags of the last step
   // lowest point of a link's sphere shapes relative to the ground below it [m] (negative = sunk)
   double sphere_clearance(int link) const;
