@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|terrain|figures|tuning ...]
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|steps|terrain|figures|tuning ...]
 # (default: all but tuning, the probes that chose the bjc settings)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
@@ -10,7 +10,7 @@ bin=build/bin/amosclimb
 results=experiments/results
 mkdir -p "$results" out
 studies=("$@")
-((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines terrain figures)
+((${#studies[@]})) || studies=(paper ablation limit randomised robustness engines steps terrain figures)
 
 # keeps a study's tables and plot: summary.csv, summary.json and its png
 keep() {
@@ -82,6 +82,15 @@ for study in "${studies[@]}"; do
       keep terrain_mujoco out/terrain_mujoco
       cp out/terrain_mujoco.txt "$results/terrain_mujoco_table.txt"
       "$bin" compare out/terrain out/terrain_mujoco | tee "$results/terrain_ode_vs_mujoco.txt" ;;
+    steps)
+      # is each engine converged in its step? (README "Two engines")
+      sweep step_convergence
+      cp out/step_convergence/summary.csv "$results/step_convergence_summary.csv"
+      cp out/step_convergence.txt "$results/step_convergence_table.txt"
+      sweep mujoco_substep
+      cp out/mujoco_substep.txt "$results/mujoco_substep_table.txt"
+      sweep mujoco_substep_fine
+      cp out/mujoco_substep_fine.txt "$results/mujoco_substep_fine_table.txt" ;;
     figures)
       # seed 1 of the 13 cm scenario: a frame at 45 s (middle legs on top) and its fig. 5 plot
       rm -rf out/figures && mkdir -p out/figures
