@@ -50,9 +50,9 @@ struct ContactConfig {
 struct WorldConfig {
   Engine engine = Engine::kOde;
   double dt = 0.01;  // physics step [s]
-  // mujoco only: its own step at most, dt in equal substeps [s]; from 2.5 ms up the standing
-  // robot drifts and the 13 cm climb fails (README "Two engines")
-  double mujoco_substep = 0.002;
+  // mujoco only: its own step at most, dt in equal substeps [s]; the 12-13 cm rates converge
+  // at 0.5 ms, coarser steps climb fewer 13 cm steps (README "Two engines")
+  double mujoco_substep = 0.0005;
   StepMethod step = StepMethod::kWorldStep;
   int quickstep_iterations = 20;
   Vec3 gravity = Vec3(0, 0, -9.81);  // [m/s^2]

@@ -10,8 +10,8 @@ const std::vector<KeyDoc>& key_docs() {
       {"world.engine", "-", "physics engine: ode (the default) or mujoco (the cross-check)"},
       {"world.dt", "s", "physics step (at most 0.02)"},
       {"world.mujoco_substep", "s",
-       "mujoco only: its own step at most (dt in equal substeps; from 2.5 ms up the standing "
-       "robot drifts and the 13 cm climb fails)"},
+       "mujoco only: its own step at most (dt in equal substeps; the 12-13 cm rates converge "
+       "at 0.5 ms, 2 and 1 ms climb fewer 13 cm steps)"},
       {"world.step", "-",
        "ODE stepper: worldstep (exact LCP, the default) or quickstep (iterative)"},
       {"world.quickstep_iterations", "-", "iterations of quickstep"},
