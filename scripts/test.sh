@@ -17,5 +17,5 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   export LSAN_OPTIONS=suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
   (cd build-sanitize && ctest --output-on-failure -j "$(nproc)" --timeout 900 \
-    -E "^(Climb13cm|Walk)\.|ci_sweep_regression|slurm_sweep")
+    -E "(^|/)(Climb13cm|Walk)\.|ci_sweep_regression|slurm_sweep")
 fi

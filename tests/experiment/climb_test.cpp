@@ -1,11 +1,14 @@
-// the paper's fig. 5 sequence, checked on the trace of a 13 cm climb (with friction held to
-// coulomb and the bjc settings of README "How robust is the result").
+// the paper's fig. 5 sequence, checked on the trace of a 13 cm climb in each engine (with
+// friction held to coulomb and the bjc settings of README "How robust is the result").
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <string>
 
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
+#include "amosclimb/world/world.hpp"
 #include "recorded_trace.hpp"
 #include "test_paths.hpp"
 
@@ -17,26 +20,34 @@ using ClimbTrace = test::RecordedTrace;
 // the step's edge and top, from the scenario (the controller never sees them)
 double kEdge = 0.0, kHeight = 0.0;
 
-const ClimbTrace& climb() {
-  static const ClimbTrace trace = [] {
-    const RobotModel m = load_urdf(test::amos2_urdf());
-    // with the paper sweep's sensor noise
-    const Scenario s =
-        load_scenario(test::source_path("scenarios/step_13cm.yaml"), {"sensors.noise=0.02"});
-    kEdge = s.step->distance;
-    kHeight = s.step->height;
-    const ClimbTrace t = test::record_trial(m, s, 1);
-    return t;
-  }();
-  return trace;
+// seed 1 of the 13 cm scenario with the paper sweep's sensor noise, once per engine
+const ClimbTrace& climb(const std::string& engine) {
+  static std::map<std::string, ClimbTrace> traces;
+  auto it = traces.find(engine);
+  if (it != traces.end()) return it->second;
+  const RobotModel m = load_urdf(test::amos2_urdf());
+  const Scenario s = load_scenario(test::source_path("scenarios/step_13cm.yaml"),
+                                   {"sensors.noise=0.02", "world.engine=" + engine});
+  kEdge = s.step->distance;
+  kHeight = s.step->height;
+  return traces.emplace(engine, test::record_trial(m, s, 1)).first->second;
 }
+
+class Climb13cm : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam() == "mujoco" && !engine_available(Engine::kMujoco))
+      GTEST_SKIP() << "this build has no mujoco";
+  }
+  const ClimbTrace& trace() const { return climb(GetParam()); }
+};
 
 bool on_top(const ClimbTrace& t, size_t i, const std::string& leg) {
   return t.at(i, "foot_x_" + leg) > kEdge && t.at(i, "foot_z_" + leg) > kHeight;
 }
 
-TEST(Climb13cm, ClimbsWithinTheServoLimits) {
-  const auto& t = climb();
+TEST_P(Climb13cm, ClimbsWithinTheServoLimits) {
+  const auto& t = trace();
   EXPECT_EQ(t.result.outcome, Outcome::kClimbed) << t.result.message;
   EXPECT_LE(t.result.max_torque_ratio, 1.0 + 1e-9);
   // the motors' output stays under the torque-speed line's peak, stall x no-load / 4
@@ -46,8 +57,8 @@ TEST(Climb13cm, ClimbsWithinTheServoLimits) {
   EXPECT_GT(t.result.com_elevation_m, 0.10);
 }
 
-TEST(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
-  const auto& t = climb();
+TEST_P(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
+  const auto& t = trace();
   const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double lean = t.first([&](size_t i) { return t.at(i, "sigma_bj") > 0.1; });
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") && on_top(t, i, "R1"); });
@@ -58,8 +69,8 @@ TEST(Climb13cm, UsDetectionPrecedesLeaningUpWhichPrecedesTheFrontFeetOnTop) {
   EXPECT_LT(lean, front);
 }
 
-TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
-  const auto& t = climb();
+TEST_P(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
+  const auto& t = trace();
   const double us = t.first([&](size_t i) { return t.at(i, "us_pre") > 0.5; });
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") || on_top(t, i, "R1"); });
   ASSERT_GT(us, 0);
@@ -78,8 +89,8 @@ TEST(Climb13cm, BodySubstrateAngleRisesBeforeTheFrontFeetReachTheTop) {
 
 // the rear segment's belly meets the edge only once the front feet are on top, slides over it
 // within the shells' coulomb cone (mu 0.35), and carries nothing at the end
-TEST(Climb13cm, TheRearBellyRidesTheEdgeWithinTheShellsFriction) {
-  const auto& t = climb();
+TEST_P(Climb13cm, TheRearBellyRidesTheEdgeWithinTheShellsFriction) {
+  const auto& t = trace();
   const double front = t.first([&](size_t i) { return on_top(t, i, "L1") && on_top(t, i, "R1"); });
   const double belly = t.first([&](size_t i) { return t.at(i, "fn_trunk_rear") > 1.0; });
   ASSERT_GT(front, 0);
@@ -90,7 +101,7 @@ TEST(Climb13cm, TheRearBellyRidesTheEdgeWithinTheShellsFriction) {
     const double fn = t.at(i, "fn_trunk_rear"), ft = t.at(i, "ft_trunk_rear");
     if (fn <= 1.0) continue;
     worst = std::max(worst, ft / fn);
-    // the coulomb solve's acceptance: mu x 1.02 x normal + 0.01 N per point, up to 4 points
+    // ode's coulomb acceptance, mu x 1.02 x normal + 0.01 N per point, up to 4 points
     excess = std::max(excess, ft - (0.35 * 1.02 * fn + 4 * 0.01));
   }
   EXPECT_GT(worst, 0.3);  // it slides at the cone
@@ -99,8 +110,8 @@ TEST(Climb13cm, TheRearBellyRidesTheEdgeWithinTheShellsFriction) {
   EXPECT_LT(t.at(last, "fn_trunk_rear") + t.at(last, "fn_trunk_front"), 1.0);
 }
 
-TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {
-  const auto& t = climb();
+TEST_P(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {
+  const auto& t = trace();
   const double searching = t.first([&](size_t i) {
     return (t.at(i, "fc_L1") > 0 && t.at(i, "L1_delta_star") > 4) ||
            (t.at(i, "fc_R1") > 0 && t.at(i, "R1_delta_star") > 4);
@@ -108,8 +119,8 @@ TEST(Climb13cm, SearchingReflexActsWhileAFrontLegLacksContact) {
   EXPECT_GT(searching, 0);
 }
 
-TEST(Climb13cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
-  const auto& t = climb();
+TEST_P(Climb13cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
+  const auto& t = trace();
   bool lifted = false;
   for (size_t i = 0; i + 2 < t.rows.size() && !lifted; ++i) {
     for (const char* leg : {"L1", "R1", "L2", "R2", "L3", "R3"}) {
@@ -123,8 +134,8 @@ TEST(Climb13cm, ElevatorLiftsALegThatHitsTheEdgeInSwing) {
   EXPECT_TRUE(lifted);
 }
 
-TEST(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
-  const auto& t = climb();
+TEST_P(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
+  const auto& t = trace();
   const double middle = t.first([&](size_t i) { return on_top(t, i, "L2") || on_top(t, i, "R2"); });
   ASSERT_GT(middle, 0);
   const double flexion =
@@ -132,6 +143,9 @@ TEST(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
   EXPECT_GT(flexion, middle);
   EXPECT_LT(std::abs(t.at(t.rows.size() - 1, "sigma_bj")), 0.15);
 }
+
+INSTANTIATE_TEST_SUITE_P(Engines, Climb13cm, ::testing::Values("ode", "mujoco"),
+                         [](const auto& info) { return info.param; });
 
 }  // namespace
 }  // namespace amosclimb
