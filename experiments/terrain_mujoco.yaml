@@ -10,7 +10,7 @@ vary:
     - {name: ramp_15deg, scenario: ../scenarios/ramp_15deg.yaml}
     - {name: rough_2cm, scenario: ../scenarios/rough_2cm.yaml}
 trials: 20
-set: ["world.engine=mujoco", "world.mujoco_substep=0.002"]  # measured at the 2 ms substep (the default then)
+set: ["world.engine=mujoco"]
 seed: 2012
 randomize:
   start_distance_m: 0.03   # start shifted along x by up to +-3 cm
