@@ -1,8 +1,9 @@
-# the reduced sweep in the second engine: 9 and 10 cm x 5, checked on every change
-# (experiments/baselines/ci_sweep_mujoco.yaml); 10 cm is mujoco's highest full-rate step
+# the reduced sweep in the second engine: 9 and 13 cm x 5 as ode's, checked on every change
+# (experiments/baselines/ci_sweep_mujoco.yaml); at its 0.5 ms substep mujoco climbs 13 cm
+# 80/80 (README "Two engines"; at 2 ms this sweep stopped at 10 cm)
 name: ci_sweep_mujoco
 scenario: ../scenarios/step_13cm.yaml
-heights: [0.09, 0.10]
+heights: [0.09, 0.13]
 trials: 5
 seed: 2012
 set: [world.engine=mujoco]

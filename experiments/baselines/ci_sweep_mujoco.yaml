@@ -3,4 +3,4 @@
 level: 0.05
 heights:
   - {height_m: 0.09, rate: 0.95}
-  - {height_m: 0.10, rate: 0.95}
+  - {height_m: 0.13, rate: 0.95}
