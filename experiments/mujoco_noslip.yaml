@@ -3,7 +3,7 @@
 name: mujoco_noslip
 scenario: ../scenarios/step_13cm.yaml
 heights: [0.13]
-set: [world.engine=mujoco, world.contact.cone=elliptic, world.mujoco_substep=0.002]  # at 2 ms (the default then)
+set: [world.engine=mujoco, world.contact.cone=elliptic]
 vary:
   variant:
     - {name: elliptic_noslip_5, set: [world.contact.noslip_iterations=5]}

@@ -4,7 +4,7 @@
 name: mujoco_sensitivity_coulomb
 scenario: ../scenarios/step_13cm.yaml
 heights: [0.13]
-set: [world.engine=mujoco, world.mujoco_substep=0.002]  # measured at the 2 ms substep (the default then)
+set: [world.engine=mujoco]
 vary:
   variant:
     - {name: coulomb}
