@@ -391,6 +391,12 @@ const BadUrdf kUrdfCases[] = {
      "{D}/robot.urdf:{L}: error: joint 'R1_TC' needs a positive effort (stall torque), got -1"},
     {"origin_two_numbers", "<origin xyz=\"0.0850 -0.08 0\"", "<origin xyz=\"0.0850 -0.08\"",
      "{D}/robot.urdf:{L}: error: <origin> attribute 'xyz' needs 3 numbers"},
+    // a shape neither engine is given: refused by the one loader both build from, never
+    // swapped for another shape in one of them
+    {"mesh_collision", "<geometry><box size=\"0.3 0.066 0.071\"/></geometry>\n    </collision>",
+     "<geometry><mesh filename=\"trunk.stl\"/></geometry>\n    </collision>",
+     "{D}/robot.urdf:{L}: error: collision 'trunk_rear_box' needs a box, cylinder or sphere "
+     "(meshes unsupported)"},
     {"fixed_joint", "<joint name=\"R1_TC\" type=\"revolute\">",
      "<joint name=\"R1_TC\" type=\"fixed\">",
      "{D}/robot.urdf:{L}: error: joint 'R1_TC' has unsupported type 'fixed' (revolute only)"},
