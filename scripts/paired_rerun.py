@@ -19,14 +19,18 @@ import subprocess
 import sys
 
 
+def fail(message):
+    print(f"paired_rerun.py: error: {message}", file=sys.stderr)
+    sys.exit(2)
+
+
 def run(binary, scenario, record, extra):
     cmd = [binary, "run", scenario, "--seed", str(record["seed"]), "--json"]
     for item in record["overrides"] + extra:
         cmd += ["--set", item]
     out = subprocess.run(cmd, capture_output=True, text=True)
     if out.returncode not in (0, 1):
-        sys.exit(f"paired_rerun.py: error: {' '.join(cmd)} exited {out.returncode}: "
-                 f"{out.stderr.strip()}")
+        fail(f"{' '.join(cmd)} exited {out.returncode}: {out.stderr.strip()}")
     result = json.loads(out.stdout)
     return result["outcome"], result.get("time_to_climb_s")
 
@@ -48,11 +52,14 @@ def main():
     ap.add_argument("--jobs", type=int, default=os.cpu_count())
     ap.add_argument("--bin", default="build/bin/amosclimb")
     a = ap.parse_args()
-    with open(os.path.join(a.sweep_dir, "sweep.json")) as f:
-        scenario = json.load(f)["scenario"]
+    try:
+        with open(os.path.join(a.sweep_dir, "sweep.json")) as f:
+            scenario = json.load(f)["scenario"]
+    except (OSError, ValueError, KeyError) as e:
+        fail(f"{a.sweep_dir}/sweep.json: {e}")
     paths = sorted(glob.glob(os.path.join(a.sweep_dir, "trials", a.prefix + "*.json")))
     if not paths:
-        sys.exit(f"paired_rerun.py: error: no trial {a.prefix}* in {a.sweep_dir}/trials")
+        fail(f"no trial {a.prefix}* in {a.sweep_dir}/trials")
     records = [json.load(open(p)) for p in paths]
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
         base = list(pool.map(lambda r: run(a.bin, scenario, r, a.base), records))
@@ -62,7 +69,7 @@ def main():
     both = only_base = only_changed = 0
     for r, (b_out, b_ttc), (c_out, c_ttc) in zip(records, base, changed):
         if b_out != r["outcome"]:
-            sys.exit(f"paired_rerun.py: error: {r['id']} re-ran {b_out}, recorded {r['outcome']}")
+            fail(f"{r['id']} re-ran {b_out}, recorded {r['outcome']}")
         ttc = f" {c_ttc:.1f} s" if c_ttc else ""
         print(f"{r['id']:28} {r['outcome']:10} {b_out:10} {c_out}{ttc}")
         climbed_b, climbed_c = b_out == "climbed", c_out == "climbed"
