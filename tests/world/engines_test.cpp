@@ -264,7 +264,8 @@ TEST_F(BothEngines, MujocoClimbsNineCentimetres) {
 // the servo's line and bound hold in mujoco through a 13 cm climb, where a motor coupled
 // through the contacts (the backbone) can cycle between its modes. left at its bound, such a
 // motor drove 4.80 W in this climb, past the line's peak of 4.47 W; held below the kink (its
-// bound lowered to the line's ask) the trial was stuck; solved for the kink it climbs (93 s)
+// bound lowered to the line's ask) the trial was stuck (both at the 2 ms substep); solved for
+// the kink it climbs (93.2 s at 2 ms, 102.0 s at the 0.5 ms default)
 TEST_F(BothEngines, MujocoServoStaysWithinItsLineThroughAClimb) {
   const Scenario s = mujoco_scenario("step_13cm.yaml");
   const TrialResult r = run_trial(test::amos2(), s, 1);
