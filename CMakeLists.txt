@@ -68,7 +68,7 @@ else()
 endif()
 add_library(amosclimb_core STATIC ${CORE_SOURCES})
 set_target_properties(amosclimb_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-target_include_directories(amosclimb_core PUBLIC include)
+target_include_directories(amosclimb_core PUBLIC include PRIVATE src)
 target_include_directories(amosclimb_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_compile_definitions(amosclimb_core PUBLIC AMOSCLIMB_VERSION="${PROJECT_VERSION}"
   PRIVATE dDOUBLE)

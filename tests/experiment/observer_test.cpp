@@ -1,5 +1,5 @@
 // the strict climb decision on constructed end states, and its scenario keys.
-#include "experiment/observer.hpp"
+#include "experiment/observe/observer.hpp"
 
 #include <gtest/gtest.h>
 

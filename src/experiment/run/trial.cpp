@@ -9,7 +9,7 @@
 #include "amosclimb/control/controller.hpp"
 #include "amosclimb/sensors/sensor_suite.hpp"
 #include "amosclimb/world/world.hpp"
-#include "observer.hpp"
+#include "experiment/observe/observer.hpp"
 
 namespace amosclimb {
 namespace {
