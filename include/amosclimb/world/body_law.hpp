@@ -1,0 +1,20 @@
+#pragma once
+// what every engine builds the robot's bodies and contacts from, written once: the scaled mass
+// of a link and the friction of a robot shape on a surface.
+#include "amosclimb/model/robot_model.hpp"
+#include "amosclimb/world/config.hpp"
+
+namespace amosclimb {
+
+// a link's mass [kg] and inertia about its com [kg m^2] as the engine holds them: the urdf's
+// times world.mass_scale
+double scaled_mass(const Link& link, const WorldConfig& config);
+Mat3 scaled_inertia(const Link& link, const WorldConfig& config);
+// the whole robot's mass as the engine holds it [kg]
+double scaled_total_mass(const RobotModel& model, const WorldConfig& config);
+
+// the coulomb coefficient of a robot shape on a surface of friction `surface`: a foot
+// (rubber) takes the surface's, a shell (smooth plastic) at most contact.body_friction
+double shape_friction(bool foot, double surface, const ContactConfig& contact);
+
+}  // namespace amosclimb
