@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <stdexcept>
 #include <vector>
 
@@ -37,7 +38,31 @@ TEST(Stage, WritesEveryFrameInOrder) {
   writer.finish();
   ASSERT_EQ(seen.size(), 50u);
   for (int k = 0; k < 50; ++k) EXPECT_EQ(seen[k], k);
-  EXPECT_GE(writer.work_s(), 0.0);
+}
+
+// busy for at least `s` of wall time (no sleep: the job's own time is what is measured)
+void busy_for(double s) {
+  const auto start = std::chrono::steady_clock::now();
+  while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < s) {
+  }
+}
+
+// work_s sums the jobs' own wall time: at least what they took, at most the wall time
+// from the first push to the end of finish(); wait_s is what the caller spent held back
+TEST(Stage, CountsTheJobsWorkTimeAndTheCallersWait) {
+  constexpr int kJobs = 8;
+  constexpr double kJobS = 0.003;
+  const auto start = std::chrono::steady_clock::now();
+  FrameWriter writer([](Tagged&) { busy_for(kJobS); }, 1);
+  for (int k = 0; k < kJobs; ++k) writer.push(tagged(k));
+  writer.finish();
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_GE(writer.work_s(), kJobs * kJobS);
+  EXPECT_LE(writer.work_s(), wall_s);
+  // pushing costs nothing, so with room for one job the caller waits for all but about two
+  EXPECT_GE(writer.wait_s(), (kJobs - 2) * kJobS);
+  EXPECT_LE(writer.wait_s(), wall_s);
 }
 
 TEST(Stage, NeverHoldsMoreThanItsCapacity) {
