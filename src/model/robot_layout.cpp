@@ -91,8 +91,8 @@ void RobotLayout::require_controls(const RobotModel& model) const {
   }
   const auto sensor = [&](int index, SensorType type, const std::string& name) {
     if (index < 0)
-      missing(model, "the model lacks the " + std::string(to_string(type)) + " sensor '" + name +
-                         "'");
+      missing(model,
+              "the model lacks the " + std::string(to_string(type)) + " sensor '" + name + "'");
   };
   for (int leg = 0; leg < kLegs; ++leg) {
     sensor(fc[leg], SensorType::kContact, std::string("fc_") + leg_name(leg));
@@ -113,8 +113,8 @@ void RobotLayout::require_body(const RobotModel& model) const {
   for (const LegParts& leg : legs) {
     if (leg.tibia < 0) missing(model, "the model needs the tibia links");
     if (leg.foot < 0)
-      missing(model,
-              "link '" + model.links[leg.tibia].name + "' needs a sphere collision shape (the foot)");
+      missing(model, "link '" + model.links[leg.tibia].name +
+                         "' needs a sphere collision shape (the foot)");
   }
 }
 

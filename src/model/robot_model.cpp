@@ -1,6 +1,7 @@
 #include "amosclimb/model/robot_model.hpp"
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/model/robot_layout.hpp"
 
 namespace amosclimb {
 
@@ -42,11 +43,11 @@ double RobotModel::leg_length(const std::string& leg) const {
   const int ctr = joint_index(leg + "_CTr");
   const int fti = joint_index(leg + "_FTi");
   if (tc < 0 || ctr < 0 || fti < 0) throw Error("model has no leg '" + leg + "'");
-  // the foot tip: the farthest point of the foot sphere along the tibia
+  // the foot tip: the farthest point of a foot along the tibia
   const Link& tibia = links[joints[fti].child_link];
   double tip = 0.0;
   for (const auto& s : tibia.shapes) {
-    if (s.type == ShapeType::kSphere) tip = std::max(tip, s.origin.position.norm() + s.radius);
+    if (is_foot(s)) tip = std::max(tip, s.origin.position.norm() + s.radius);
   }
   // table i counts femur and tibia (6 + 11.5 cm); the 3.5 cm coxa is the hip, not the leg
   return joints[fti].origin.position.norm() + tip;

@@ -15,6 +15,7 @@
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/core/file_text.hpp"
+#include "amosclimb/model/robot_layout.hpp"
 
 namespace amosclimb {
 namespace {
@@ -306,7 +307,7 @@ void read_contact(const Source& src, const TiXmlElement* e, const RobotModel& mo
   s.collision = c->Attribute("collision");
   s.threshold_n = attr_double(src, c, "threshold");
   for (const Shape& shape : model.links[s.link].shapes) {
-    if (shape.name == s.collision && shape.type == ShapeType::kSphere) return;
+    if (shape.name == s.collision && is_foot(shape)) return;
   }
   src.fail(c, "sensor '" + s.name + "' needs a sphere collision '" + s.collision + "' on link '" +
                   model.links[s.link].name + "'");

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "amosclimb/model/robot_layout.hpp"
 #include "amosclimb/render/png_writer.hpp"
 #include "stage.hpp"
 #include "video_pipe.hpp"
@@ -68,7 +69,7 @@ class RenderedFrameSink : public FrameSink {
   RenderedFrameSink(const RobotModel& model, const FrameSinkConfig& c)
       : renderer_(model, c.camera, c.shading),
         config_(c),
-        trunk_(std::max(model.link_index("trunk_rear"), 0)),
+        trunk_(std::max(RobotLayout::find(model).trunk_rear, 0)),
         video_(open_video(c)),
         writer_([this](ImageJob& j) { output(j); }, kQueuedFrames),
         painter_([this](SceneJob& j) { draw(j); }, kQueuedScenes) {}

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "amosclimb/model/robot_layout.hpp"
 #include "amosclimb/model/robot_model.hpp"
 #include "amosclimb/world/config.hpp"
 #include "amosclimb/world/world.hpp"
@@ -37,6 +38,7 @@ class WorldEngine {
 
 struct EngineSetup {
   const RobotModel& model;
+  const RobotLayout& layout;
   const WorldConfig& config;
   const ServoConfig& servo;
   const std::vector<BoxObstacle>& obstacles;

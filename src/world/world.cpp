@@ -39,6 +39,7 @@ bool engine_available(Engine engine) {
 
 struct World::Impl {
   const RobotModel& model;
+  RobotLayout layout;
   WorldConfig config;
   std::vector<BoxObstacle> obstacles;
   std::vector<Heightfield> heightfields;
@@ -49,9 +50,10 @@ struct World::Impl {
 World::World(const RobotModel& model, const WorldConfig& config, const ServoConfig& servo,
              const std::vector<BoxObstacle>& obstacles, const Pose& base,
              const std::vector<double>& angles, const std::vector<Heightfield>& heightfields)
-    : impl_(std::make_unique<Impl>(Impl{model, config, obstacles, heightfields, {}, nullptr})) {
-  impl_->engine =
-      make_engine(EngineSetup{model, config, servo, obstacles, base, angles, heightfields});
+    : impl_(std::make_unique<Impl>(
+          Impl{model, RobotLayout::find(model), config, obstacles, heightfields, {}, nullptr})) {
+  impl_->engine = make_engine(
+      EngineSetup{model, impl_->layout, config, servo, obstacles, base, angles, heightfields});
   impl_->targets.assign(model.joints.size(), 0.0);
   for (size_t j = 0; j < angles.size() && j < model.joints.size(); ++j)
     impl_->targets[j] = angles[j];
@@ -92,6 +94,9 @@ double World::solver_seconds() const {
 }
 const RobotModel& World::model() const {
   return impl_->model;
+}
+const RobotLayout& World::layout() const {
+  return impl_->layout;
 }
 const WorldConfig& World::config() const {
   return impl_->config;
@@ -147,7 +152,7 @@ ShellForce World::shell_forces(int link) const {
   ShellForce sum;
   const auto& shapes = impl_->model.links[link].shapes;
   for (size_t k = 0; k < shapes.size(); ++k) {
-    if (shapes[k].type == ShapeType::kSphere) continue;
+    if (impl_->layout.is_foot(link, static_cast<int>(k))) continue;
     sum.normal += impl_->engine->shape_normal_force(link, static_cast<int>(k));
     sum.friction += impl_->engine->shape_tangential_force(link, static_cast<int>(k));
   }
@@ -158,12 +163,11 @@ unsigned World::link_contacts(int link) const {
   return impl_->engine->link_contacts(link);
 }
 
-double World::sphere_clearance(int link) const {
+double World::foot_clearance(int link) const {
   double lowest = std::numeric_limits<double>::infinity();
   const Pose frame = link_pose(link);
-  for (const auto& s : impl_->model.links[link].shapes) {
-    if (s.type != ShapeType::kSphere) continue;
-    lowest = std::min(lowest, frame.apply(s.origin.position).z() - s.radius);
+  for (const Foot& f : impl_->layout.feet) {
+    if (f.link == link) lowest = std::min(lowest, frame.apply(f.centre).z() - f.radius);
   }
   return lowest;
 }
@@ -183,9 +187,13 @@ std::vector<GeomView> World::geoms() const {
   std::vector<GeomView> out;
   for (size_t l = 0; l < impl_->model.links.size(); ++l) {
     const Pose frame = link_pose(static_cast<int>(l));
-    for (const Shape& s : impl_->model.links[l].shapes)
-      out.push_back(
-          GeomView{s.type, s.size, s.radius, s.length, frame * s.origin, static_cast<int>(l), -1});
+    const auto& shapes = impl_->model.links[l].shapes;
+    for (size_t k = 0; k < shapes.size(); ++k) {
+      const Shape& s = shapes[k];
+      const bool foot = impl_->layout.is_foot(static_cast<int>(l), static_cast<int>(k));
+      out.push_back(GeomView{s.type, s.size, s.radius, s.length, frame * s.origin,
+                             static_cast<int>(l), -1, foot});
+    }
   }
   for (size_t i = 0; i < impl_->obstacles.size(); ++i) {
     const auto& o = impl_->obstacles[i];

@@ -1,5 +1,5 @@
 // the strict climb decision on constructed end states, and its scenario keys.
-#include "experiment/observe/observer.hpp"
+#include "experiment/observe/outcome_rules.hpp"
 
 #include <gtest/gtest.h>
 

@@ -11,10 +11,10 @@ const RobotModel& amos2() {
 }
 
 std::vector<double> stance_angles(const RobotModel& model) {
-  const JointLayout layout = JointLayout::from(model);
+  const RobotLayout layout = RobotLayout::find(model);
   const MotorCommand p = stance_posture(MotorMappingConfig{});
   std::vector<double> a(model.joints.size(), 0.0);
-  for (int id = 0; id < kJoints; ++id) a[layout.model_index[id]] = p.target[id];
+  for (int id = 0; id < kJoints; ++id) a[layout.joints[id]] = p.target[id];
   return a;
 }
 
@@ -25,12 +25,8 @@ std::unique_ptr<World> standing_world(const std::vector<BoxObstacle>& boxes,
   // trunk height with the lowest foot just touching
   const auto poses = m.link_poses(angles);
   double lowest = 0.0;
-  for (size_t i = 0; i < m.links.size(); ++i) {
-    for (const auto& s : m.links[i].shapes) {
-      if (s.type == ShapeType::kSphere)
-        lowest = std::min(lowest, poses[i].apply(s.origin.position).z() - s.radius);
-    }
-  }
+  for (const Foot& f : RobotLayout::find(m).feet)
+    lowest = std::min(lowest, poses[f.link].apply(f.centre).z() - f.radius);
   const Pose base{Vec3(0, 0, -lowest + 0.0005), Quat::Identity()};
   return std::make_unique<World>(m, config, ServoConfig{}, boxes, base, angles);
 }

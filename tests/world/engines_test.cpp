@@ -157,14 +157,11 @@ TEST_F(BothEngines, CarryTheRobotOnItsBellyShells) {
     w->set_targets(targets);
     test::settle(*w, 1.5);
     double shells = 0.0, feet = 0.0;
-    for (size_t l = 0; l < m.links.size(); ++l) {
+    for (size_t l = 0; l < m.links.size(); ++l)
       shells += w->shell_forces(static_cast<int>(l)).normal;
-      for (const Shape& s : m.links[l].shapes)
-        if (s.type == ShapeType::kSphere)
-          feet += w->shape_normal_force(static_cast<int>(l), s.name);
-    }
-    const double trunk = w->shell_forces(m.link_index("trunk_rear")).normal +
-                         w->shell_forces(m.link_index("trunk_front")).normal;
+    for (const Foot& f : w->layout().feet) feet += w->shape_normal_force(f.link, f.name);
+    const double trunk = w->shell_forces(w->layout().trunk_rear).normal +
+                         w->shell_forces(w->layout().trunk_front).normal;
     EXPECT_NEAR(trunk, weight, 0.03 * weight) << to_string(e);
     EXPECT_NEAR(shells, trunk, 1e-9) << to_string(e) << ": a leg shell touches";
     EXPECT_NEAR(feet, 0.0, 1e-9) << to_string(e);

@@ -32,12 +32,12 @@ struct LegParts {
 };
 
 struct RobotLayout {
-  int trunk_rear = -1, trunk_front = -1;  // links
-  int backbone = -1;                      // joint BJ
-  std::array<int, kJoints> joints{};      // controller joint order -> model joint index
-  std::array<LegParts, kLegs> legs{};     // controller leg order
-  std::vector<Foot> feet;                 // every foot of the model, in link then shape order
-  std::vector<LinkRole> roles;            // one per link
+  int trunk_rear = -1, trunk_front = -1;      // links
+  int backbone = -1;                          // joint BJ
+  std::array<int, kJoints> joints{};          // controller joint order -> model joint index
+  std::array<LegParts, kLegs> legs{};         // controller leg order
+  std::vector<Foot> feet;                     // every foot of the model, in link then shape order
+  std::vector<LinkRole> roles;                // one per link
   std::vector<std::vector<bool>> foot_shape;  // per link, per shape: is it a foot
   std::array<int, kLegs> fc{}, ir{};          // sensors (model.sensors index) per leg
   std::array<int, 2> us{};                    // left, right

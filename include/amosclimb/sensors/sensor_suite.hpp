@@ -5,6 +5,7 @@
 
 #include "amosclimb/control/signals.hpp"
 #include "amosclimb/core/rng.hpp"
+#include "amosclimb/model/robot_layout.hpp"
 #include "amosclimb/model/robot_model.hpp"
 #include "amosclimb/world/world.hpp"
 
@@ -15,21 +16,16 @@ struct SensorsConfig {
   double ir_range_m = 0.0;  // infrared range for every leg [m]; 0 = the urdf's
 };
 
-// controller joint order -> model joint index, built once per model
-struct JointLayout {
-  std::array<int, kJoints> model_index{};
-  static JointLayout from(const RobotModel& model);
-};
-
 class SensorSuite {
  public:
   SensorSuite(const RobotModel& model, const SensorsConfig& config, std::uint64_t seed);
   SensorFrame read(const World& world);
-  const JointLayout& layout() const { return layout_; }
+  // the model's parts; require_controls() has passed
+  const RobotLayout& layout() const { return layout_; }
 
  private:
   SensorsConfig config_;
-  JointLayout layout_;
+  RobotLayout layout_;
   std::array<const Sensor*, kLegs> fc_{};
   std::array<Sensor, kLegs> ir_{};  // copies: the range may be the scenario's
   std::array<const Sensor*, 2> us_{};

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "amosclimb/model/robot_layout.hpp"
 #include "amosclimb/model/robot_model.hpp"
 #include "amosclimb/world/config.hpp"
 
@@ -22,6 +23,7 @@ struct GeomView {
   Pose pose;      // world pose of the shape
   int link = -1;  // robot link, or -1 for an obstacle
   int obstacle = -1;
+  bool foot = false;  // a robot foot (RobotLayout)
 };
 
 // what touched the environment during the last step
@@ -54,6 +56,7 @@ class World {
 
   double time() const;
   const RobotModel& model() const;
+  const RobotLayout& layout() const;  // found once from the model
   const WorldConfig& config() const;
   const std::vector<BoxObstacle>& obstacles() const;
   const std::vector<Heightfield>& heightfields() const;
@@ -72,8 +75,8 @@ class World {
   // the force on a link's shells (every shape but its feet) over the last step
   ShellForce shell_forces(int link) const;
   unsigned link_contacts(int link) const;  // ContactFlags of the last step
-  // lowest point of a link's sphere shapes relative to the ground below it [m] (negative = sunk)
-  double sphere_clearance(int link) const;
+  // lowest point of a link's feet above the ground plane [m] (negative = sunk; none: infinity)
+  double foot_clearance(int link) const;
 
   // distance to the first environment surface along a ray, or a negative value if none in
   // max_range; rays see the ground, obstacles and heightfields, never the robot

@@ -10,76 +10,52 @@
 #include "amosclimb/sensors/sensor_suite.hpp"
 #include "amosclimb/world/world.hpp"
 #include "experiment/observe/observer.hpp"
+#include "experiment/observe/trace_columns.hpp"
 
 namespace amosclimb {
 namespace {
 
 // joint angles of the stance posture in model order
-std::vector<double> start_angles(const RobotModel& model, const JointLayout& layout,
+std::vector<double> start_angles(const RobotModel& model, const RobotLayout& layout,
                                  const MotorCommand& posture) {
   std::vector<double> angles(model.joints.size(), 0.0);
-  for (int id = 0; id < kJoints; ++id) angles[layout.model_index[id]] = posture.target[id];
+  for (int id = 0; id < kJoints; ++id) angles[layout.joints[id]] = posture.target[id];
   return angles;
 }
 
 // trunk height at which the lowest foot just touches the ground
-double standing_height(const RobotModel& model, const std::vector<double>& angles) {
+double standing_height(const RobotModel& model, const RobotLayout& layout,
+                       const std::vector<double>& angles) {
   const auto poses = model.link_poses(angles);
   double lowest = 0.0;
-  for (size_t i = 0; i < model.links.size(); ++i) {
-    for (const auto& s : model.links[i].shapes) {
-      if (s.type != ShapeType::kSphere) continue;
-      lowest = std::min(lowest, poses[i].apply(s.origin.position).z() - s.radius);
-    }
-  }
+  for (const Foot& f : layout.feet)
+    lowest = std::min(lowest, poses[f.link].apply(f.centre).z() - f.radius);
   return -lowest + 0.0005;
 }
 
 // trunk height at which the feet stand on the terrain under them: the highest surface under
 // any foot (its centre and its rim) sets it, so robot.start.z is never guessed
-double start_height(const RobotModel& model, const std::vector<double>& angles, const Pose& base,
+double start_height(const RobotModel& model, const RobotLayout& layout,
+                    const std::vector<double>& angles, const Pose& base,
                     const TerrainGeometry& terrain) {
   const auto poses = model.link_poses(angles);
-  double z = standing_height(model, angles);
-  for (size_t i = 0; i < model.links.size(); ++i) {
-    for (const auto& s : model.links[i].shapes) {
-      if (s.type != ShapeType::kSphere) continue;
-      const Vec3 c = base.apply(poses[i].apply(s.origin.position));
-      double top = 0.0;
-      for (const Vec3& d : {Vec3(0, 0, 0), Vec3(s.radius, 0, 0), Vec3(-s.radius, 0, 0),
-                            Vec3(0, s.radius, 0), Vec3(0, -s.radius, 0)})
-        top = std::max(top, terrain_height(terrain, c.x() + d.x(), c.y() + d.y()));
-      if (top > 0) z = std::max(z, top - (c.z() - base.position.z() - s.radius) + 0.0005);
-    }
+  double z = standing_height(model, layout, angles);
+  for (const Foot& f : layout.feet) {
+    const double r = f.radius;
+    const Vec3 c = base.apply(poses[f.link].apply(f.centre));
+    double top = 0.0;
+    for (const Vec3& d :
+         {Vec3(0, 0, 0), Vec3(r, 0, 0), Vec3(-r, 0, 0), Vec3(0, r, 0), Vec3(0, -r, 0)})
+      top = std::max(top, terrain_height(terrain, c.x() + d.x(), c.y() + d.y()));
+    if (top > 0) z = std::max(z, top - (c.z() - base.position.z() - r) + 0.0005);
   }
   return z;
 }
 
 // fills `targets` (model order) from a command (controller order), reusing its storage
-void to_model_order(const MotorCommand& cmd, const JointLayout& layout,
+void to_model_order(const MotorCommand& cmd, const RobotLayout& layout,
                     std::vector<double>& targets) {
-  for (int id = 0; id < kJoints; ++id) targets[layout.model_index[id]] = cmd.target[id];
-}
-
-void append_row(std::vector<double>& row, const SensorFrame& f, const MotorCommand& cmd,
-                const Controller& controller, const World& world, const JointLayout& layout,
-                const TrialObserver& obs) {
-  row.clear();
-  row.push_back(f.time);
-  for (int id = 0; id < kJoints; ++id) {
-    row.push_back(cmd.target[id]);
-    row.push_back(f.joint_angle[id]);
-    row.push_back(world.joint_torque(layout.model_index[id]));
-  }
-  for (int leg = 0; leg < kLegs; ++leg) {
-    row.push_back(f.fc[leg]);
-    row.push_back(f.foot_force[leg]);
-    row.push_back(f.ir[leg]);
-  }
-  row.push_back(f.us[0]);
-  row.push_back(f.us[1]);
-  controller.signal_values(row);
-  obs.state_values(world, row);
+  for (int id = 0; id < kJoints; ++id) targets[layout.joints[id]] = cmd.target[id];
 }
 
 // frame k is due at simulated time k * interval; a full-length trial gets exactly
@@ -102,24 +78,7 @@ struct FrameClock {
 }  // namespace
 
 std::vector<std::string> trace_columns(const Scenario& s) {
-  std::vector<std::string> c{"time"};
-  for (int id = 0; id < kJoints; ++id) {
-    const std::string j = joint_name(id);
-    c.push_back("target_" + j);
-    c.push_back("angle_" + j);
-    c.push_back("torque_" + j);
-  }
-  for (int leg = 0; leg < kLegs; ++leg) {
-    const std::string l = leg_name(leg);
-    c.push_back("fc_" + l);
-    c.push_back("force_" + l);
-    c.push_back("ir_" + l);
-  }
-  c.push_back("us_left");
-  c.push_back("us_right");
-  make_controller(s.controller)->signal_names(c);
-  TrialObserver::state_names(c);
-  return c;
+  return trace_names(*make_controller(s.controller));
 }
 
 TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
@@ -127,14 +86,14 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   const auto wall_start = std::chrono::steady_clock::now();
   World::seed_solver(seed);
   SensorSuite sensors(model, scenario.sensors, seed);
-  const JointLayout& layout = sensors.layout();
+  const RobotLayout& layout = sensors.layout();
   auto controller = make_controller(scenario.controller);
   const auto angles = start_angles(model, layout, stance_posture(scenario.controller.motors));
   const TerrainGeometry terrain = scenario_terrain(scenario);
   Pose base{Vec3(scenario.robot.x, scenario.robot.y, 0.0),
             Quat(Eigen::AngleAxisd(scenario.robot.yaw, Vec3::UnitZ()))};
   base.position.z() =
-      scenario.robot.z >= 0 ? scenario.robot.z : start_height(model, angles, base, terrain);
+      scenario.robot.z >= 0 ? scenario.robot.z : start_height(model, layout, angles, base, terrain);
   World world(model, scenario.world, scenario.servo, terrain.boxes, base, angles,
               terrain.heightfields);
   TrialObserver obs(model, scenario, world);
@@ -171,7 +130,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       controller_s += std::chrono::duration<double>(clock::now() - t1).count();
       obs.on_control(world, f);
       if (hooks.on_control) {
-        if (hooks.want_signals) append_row(row, f, cmd, *controller, world, layout, obs);
+        if (hooks.want_signals) trace_values(TraceInputs{f, cmd, world}, *controller, row);
         hooks.on_control(world, row);
       }
     }

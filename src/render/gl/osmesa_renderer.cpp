@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "amosclimb/model/robot_layout.hpp"
 #include "amosclimb/render/renderer.hpp"
 #include "gl.hpp"
 #include "gpu_mesh.hpp"
@@ -41,17 +42,22 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// which palette entry a link's name asks for
-Rgb link_colour(const std::string& name, const Palette& p) {
-  const auto ends_with = [&](const std::string& tail) {
-    return name.size() >= tail.size() &&
-           name.compare(name.size() - tail.size(), tail.size(), tail) == 0;
-  };
-  if (name == "trunk_rear") return p.trunk_rear;
-  if (name == "trunk_front") return p.trunk_front;
-  if (ends_with("_coxa")) return p.coxa;
-  if (ends_with("_femur")) return p.femur;
-  if (ends_with("_tibia")) return p.tibia;
+// which palette entry a link's part of the robot asks for
+Rgb link_colour(LinkRole role, const Palette& p) {
+  switch (role) {
+    case LinkRole::kTrunkRear:
+      return p.trunk_rear;
+    case LinkRole::kTrunkFront:
+      return p.trunk_front;
+    case LinkRole::kCoxa:
+      return p.coxa;
+    case LinkRole::kFemur:
+      return p.femur;
+    case LinkRole::kTibia:
+      return p.tibia;
+    case LinkRole::kOther:
+      break;
+  }
   return p.other;
 }
 
@@ -180,7 +186,7 @@ struct Renderer::Impl {
 Renderer::Impl::Impl(const RobotModel& model, const CameraConfig& c, const ShadingConfig& s,
                      const Palette& p)
     : camera(c), shading(s), palette(p), context(c.width, c.height) {
-  for (const Link& l : model.links) link_colours.push_back(link_colour(l.name, p));
+  for (LinkRole role : RobotLayout::find(model).roles) link_colours.push_back(link_colour(role, p));
   for (const CapsuleDetail& d : kCapsuleDetails)
     capsules.emplace_back(render::unit_capsule(d.slices, d.stacks));
   if (s.supersample > 1)
@@ -233,7 +239,7 @@ void Renderer::Impl::draw_heightfields(const gl::ShapeUniforms& u) const {
 }
 
 const Rgb& Renderer::Impl::geom_colour(const GeomView& g) const {
-  if (g.type == ShapeType::kSphere) return g.link >= 0 ? palette.foot : palette.obstacle;
+  if (g.foot) return palette.foot;
   if (g.link >= 0 && g.link < static_cast<int>(link_colours.size())) return link_colours[g.link];
   return g.link >= 0 ? palette.other : palette.obstacle;
 }

@@ -13,6 +13,7 @@
 
 #include "../engine.hpp"
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/world/body_law.hpp"
 #include "amosclimb/world/servo.hpp"
 
 namespace amosclimb {
@@ -80,10 +81,6 @@ std::string contact_solref(const ContactConfig& c, double foot_mass) {
   return num(1.0 / (omega * zeta)) + " " + num(zeta);
 }
 
-double pair_friction(const Shape& robot, double surface, const ContactConfig& c) {
-  return robot.type == ShapeType::kSphere ? surface : std::min(surface, c.body_friction);
-}
-
 // mujoco's elevation scale: the highest sample (positive, as mujoco needs) [m]
 double heightfield_top(const Heightfield& f) {
   return std::max(1e-6, *std::max_element(f.heights.begin(), f.heights.end()));
@@ -101,11 +98,11 @@ struct MjcfBuilder {
   void body(int link, int depth) {
     const Link& l = s.model.links[link];
     const std::string indent(2 * depth + 4, ' ');
-    const double k = s.config.mass_scale;
-    const Mat3 in = k * l.inertia;
-    xml << indent << "<inertial pos=\"" << vec_text(l.com) << "\" mass=\"" << num(k * l.mass)
-        << "\" fullinertia=\"" << num(in(0, 0)) << " " << num(in(1, 1)) << " " << num(in(2, 2))
-        << " " << num(in(0, 1)) << " " << num(in(0, 2)) << " " << num(in(1, 2)) << "\"/>\n";
+    const Mat3 in = scaled_inertia(l, s.config);
+    xml << indent << "<inertial pos=\"" << vec_text(l.com) << "\" mass=\""
+        << num(scaled_mass(l, s.config)) << "\" fullinertia=\"" << num(in(0, 0)) << " "
+        << num(in(1, 1)) << " " << num(in(2, 2)) << " " << num(in(0, 1)) << " " << num(in(0, 2))
+        << " " << num(in(1, 2)) << "\"/>\n";
     for (size_t g = 0; g < l.shapes.size(); ++g) {
       xml << indent << "<geom name=\"" << shape_name(link, static_cast<int>(g)) << "\" "
           << geom_size(l.shapes[g]) << pose_attrs(l.shapes[g].origin) << "/>\n";
@@ -160,14 +157,14 @@ struct MjcfBuilder {
     const std::string solref = contact_solref(c, foot_mass);
     xml << "  <contact>\n";
     for (size_t l = 0; l < s.model.links.size(); ++l) {
-      const auto& shapes = s.model.links[l].shapes;
-      for (size_t g = 0; g < shapes.size(); ++g) {
+      for (size_t g = 0; g < s.model.links[l].shapes.size(); ++g) {
+        const int link = static_cast<int>(l), shape = static_cast<int>(g);
+        const bool foot = s.layout.is_foot(link, shape);
         for (size_t e = 0; e <= s.obstacles.size() + s.heightfields.size(); ++e) {
-          const double surface = env_friction(e);
-          const double mu = pair_friction(shapes[g], surface, c);
-          xml << "    <pair geom1=\"" << shape_name(static_cast<int>(l), static_cast<int>(g))
-              << "\" geom2=\"env" << e << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu)
-              << " 0 0 0\" solref=\"" << solref << "\"/>\n";
+          const double mu = shape_friction(foot, env_friction(e), c);
+          xml << "    <pair geom1=\"" << shape_name(link, shape) << "\" geom2=\"env" << e
+              << "\" condim=\"3\" friction=\"" << num(mu) << " " << num(mu) << " 0 0 0\" solref=\""
+              << solref << "\"/>\n";
         }
       }
     }
@@ -200,8 +197,7 @@ struct MjcfBuilder {
     xml << "    <body name=\"" << s.model.links[0].name << "\">\n      <freejoint/>\n";
     body(0, 1);
     xml << "    </body>\n  </worldbody>\n";
-    const double total = s.model.total_mass() * s.config.mass_scale;
-    contacts(total / 6.0);
+    contacts(scaled_total_mass(s.model, s.config) / 6.0);
     xml << "</mujoco>\n";
     return xml.str();
   }
@@ -215,7 +211,8 @@ bool mujoco_available() {
 
 class MujocoWorld final : public WorldEngine {
  public:
-  explicit MujocoWorld(const EngineSetup& s) : model_(s.model), config_(s.config), servo_(s.servo) {
+  explicit MujocoWorld(const EngineSetup& s)
+      : model_(s.model), layout_(s.layout), config_(s.config), servo_(s.servo) {
     init_mujoco_once();
     if (servo_.model != ServoModel::kTorqueSpeed)
       throw Error("servo.model " + std::string(to_string(servo_.model)) +
@@ -321,8 +318,8 @@ class MujocoWorld final : public WorldEngine {
     if (mode == SpringMass::kFootShare) return;
     for (int p = 0; p < m_->npair; ++p) {
       const int g = geom_link_[m_->pair_geom1[p]] >= 0 ? m_->pair_geom1[p] : m_->pair_geom2[p];
-      const Shape& shape = model_.links[geom_link_[g]].shapes[geom_shape_[g]];
-      if (mode == SpringMass::kBodyShells && shape.type == ShapeType::kSphere) continue;
+      if (mode == SpringMass::kBodyShells && layout_.is_foot(geom_link_[g], geom_shape_[g]))
+        continue;
       const double inv_mass = m_->body_invweight0[2 * m_->geom_bodyid[g]];
       m_->pair_solref[mjNREF * p] = -config_.contact.stiffness * inv_mass;
       m_->pair_solref[mjNREF * p + 1] =
@@ -566,6 +563,7 @@ class MujocoWorld final : public WorldEngine {
   }
 
   const RobotModel& model_;
+  const RobotLayout& layout_;
   WorldConfig config_;
   ServoConfig servo_;
   mjModel* m_ = nullptr;

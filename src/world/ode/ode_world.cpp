@@ -12,6 +12,7 @@
 
 #include "../engine.hpp"
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/world/body_law.hpp"
 #include "amosclimb/world/servo.hpp"
 
 namespace amosclimb {
@@ -79,6 +80,7 @@ struct BodyState {
 class OdeWorld final : public WorldEngine {
  public:
   const RobotModel& model;
+  const RobotLayout& layout;
   WorldConfig config;
   ServoConfig servo;
   std::vector<BoxObstacle> obstacles;
@@ -108,7 +110,8 @@ class OdeWorld final : public WorldEngine {
   std::vector<unsigned> contact_flags;
   double time_s = 0.0;
 
-  explicit OdeWorld(const EngineSetup& s) : model(s.model), config(s.config), servo(s.servo) {
+  explicit OdeWorld(const EngineSetup& s)
+      : model(s.model), layout(s.layout), config(s.config), servo(s.servo) {
     init_ode_once();
     obstacles = s.obstacles;
     create_world();
@@ -230,10 +233,9 @@ class OdeWorld final : public WorldEngine {
       const Link& l = model.links[i];
       dBodyID b = dBodyCreate(world);
       dMass m;
-      const double k = config.mass_scale;
-      const Mat3 in = k * l.inertia;
-      dMassSetParameters(&m, k * l.mass, 0, 0, 0, in(0, 0), in(1, 1), in(2, 2), in(0, 1), in(0, 2),
-                         in(1, 2));
+      const Mat3 in = scaled_inertia(l, config);
+      dMassSetParameters(&m, scaled_mass(l, config), 0, 0, 0, in(0, 0), in(1, 1), in(2, 2),
+                         in(0, 1), in(0, 2), in(1, 2));
       dBodySetMass(b, &m);
       bodies.push_back(b);
       saved.emplace_back();
@@ -305,11 +307,10 @@ class OdeWorld final : public WorldEngine {
         dCollide(a, b, std::min(config.contact.max_points, 8), points, sizeof(dContactGeom));
     if (n == 0) return;
     contact_flags[robot->link] |= env->ground ? kTouchGround : kTouchObstacle;
-    // feet are rubber spheres; every other robot shape is a smooth shell
-    const bool foot = model.links[robot->link].shapes[robot->shape].type == ShapeType::kSphere;
     const double surface =
         env->ground ? config.contact.friction : obstacles[env->obstacle].friction;
-    const double mu = foot ? surface : std::min(surface, config.contact.body_friction);
+    const double mu =
+        shape_friction(layout.is_foot(robot->link, robot->shape), surface, config.contact);
     const double k = config.contact.stiffness, c = config.contact.damping, dt = config.dt;
     for (int i = 0; i < n; ++i) {
       ContactPoint p;
