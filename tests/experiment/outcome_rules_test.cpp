@@ -138,6 +138,35 @@ std::string load_error(const std::vector<std::string>& sets) {
   return "";
 }
 
+// the trunk's com over the 13 cm step's top, then back down below half its height
+TEST(StepFall, AFallNeedsTheTrunkUpFirst) {
+  StepFall rule;
+  const StepObstacle s = step13();
+  EXPECT_FALSE(rule.fell(Vec3(0.5, 0, 0.05), s));  // still before the step, low: no fall
+  EXPECT_FALSE(rule.fell(Vec3(0.9, 0, 0.16), s));  // over the top
+  EXPECT_FALSE(rule.fell(Vec3(0.9, 0, 0.07), s));  // above half the height
+  EXPECT_TRUE(rule.fell(Vec3(0.9, 0, 0.06), s));   // below it
+}
+
+TEST(StepFall, HighButNotOverTheTopIsNotUp) {
+  StepFall rule;
+  const StepObstacle s = step13();
+  EXPECT_FALSE(rule.fell(Vec3(0.7, 0, 0.2), s));  // in front of the face, however high
+  EXPECT_FALSE(rule.fell(Vec3(0.7, 0, 0.01), s));
+}
+
+// a window of stuck_window_s ends stuck when the trunk went less than stuck_progress_m
+TEST(StuckWindow, JudgesEachWindowOnItsProgress) {
+  OutcomeConfig o;
+  o.stuck_window_s = 30.0;
+  o.stuck_progress_m = 0.02;
+  StuckWindow w(0.10);
+  EXPECT_FALSE(w.stuck(10.0, 0.10, o));   // the window is still open
+  EXPECT_FALSE(w.stuck(30.0, 0.125, o));  // 2.5 cm in the first window
+  EXPECT_FALSE(w.stuck(45.0, 0.13, o));   // the second window is open
+  EXPECT_TRUE(w.stuck(60.0, 0.14, o));    // 1.5 cm in the second
+}
+
 TEST(ScenarioKeys, OutcomeTolerancesAreRangeChecked) {
   EXPECT_EQ(load_error({"outcome.weight_fraction=0.95", "outcome.foot_height_tolerance_m=0.02"}),
             "");
