@@ -1,6 +1,8 @@
 // the one place that knows amos ii's part names and what a foot is.
 #include "amosclimb/model/robot_layout.hpp"
 
+#include <algorithm>
+
 #include "amosclimb/core/error.hpp"
 
 namespace amosclimb {
@@ -83,6 +85,27 @@ RobotLayout RobotLayout::find(const RobotModel& model) {
   }
   for (int k = 0; k < 2; ++k) r.us[k] = find_sensor(model, us_name(k), SensorType::kUltrasonic);
   return r;
+}
+
+double RobotLayout::leg_length(const RobotModel& model, int leg) const {
+  const LegParts& p = legs[leg];
+  double tip = 0.0;
+  for (const Foot& f : feet) {
+    if (f.link == p.tibia) tip = std::max(tip, f.centre.norm() + f.radius);
+  }
+  return model.joints[p.fti].origin.position.norm() + tip;
+}
+
+double RobotLayout::mean_leg_length(const RobotModel& model) const {
+  double sum = 0.0;
+  int count = 0;
+  for (int leg = 0; leg < kLegs; ++leg) {
+    const LegParts& p = legs[leg];
+    if (p.tc < 0 || p.ctr < 0 || p.fti < 0) continue;
+    sum += leg_length(model, leg);
+    ++count;
+  }
+  return count == 0 ? 0.0 : sum / count;
 }
 
 void RobotLayout::require_controls(const RobotModel& model) const {

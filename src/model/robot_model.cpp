@@ -1,8 +1,5 @@
 #include "amosclimb/model/robot_model.hpp"
 
-#include "amosclimb/core/error.hpp"
-#include "amosclimb/model/robot_layout.hpp"
-
 namespace amosclimb {
 
 int RobotModel::link_index(const std::string& name) const {
@@ -36,21 +33,6 @@ std::vector<Pose> RobotModel::link_poses(const std::vector<double>& angles) cons
     poses[i] = poses[joint.parent_link] * joint.origin * rotate;
   }
   return poses;
-}
-
-double RobotModel::leg_length(const std::string& leg) const {
-  const int tc = joint_index(leg + "_TC");
-  const int ctr = joint_index(leg + "_CTr");
-  const int fti = joint_index(leg + "_FTi");
-  if (tc < 0 || ctr < 0 || fti < 0) throw Error("model has no leg '" + leg + "'");
-  // the foot tip: the farthest point of a foot along the tibia
-  const Link& tibia = links[joints[fti].child_link];
-  double tip = 0.0;
-  for (const auto& s : tibia.shapes) {
-    if (is_foot(s)) tip = std::max(tip, s.origin.position.norm() + s.radius);
-  }
-  // table i counts femur and tibia (6 + 11.5 cm); the 3.5 cm coxa is the hip, not the leg
-  return joints[fti].origin.position.norm() + tip;
 }
 
 const char* to_string(SensorType type) {

@@ -5,6 +5,7 @@
 #include <cstdlib>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/model/robot_layout.hpp"
 #include "test_paths.hpp"
 
 namespace amosclimb {
@@ -57,9 +58,10 @@ TEST(UrdfLoader, Amos2MassIsTableOne) {
 
 TEST(UrdfLoader, Amos2LegLengthFromKinematics) {
   const RobotModel m = load_urdf(test::amos2_urdf());
-  for (const char* leg : {"R1", "R2", "R3", "L1", "L2", "L3"}) {
-    EXPECT_NEAR(m.leg_length(leg), 0.175, 0.005) << leg;
-  }
+  const RobotLayout layout = RobotLayout::find(m);
+  for (int leg = 0; leg < kLegs; ++leg)
+    EXPECT_NEAR(layout.leg_length(m, leg), 0.175, 0.005) << leg_name(leg);
+  EXPECT_NEAR(layout.mean_leg_length(m), 0.175, 0.005);
 }
 
 TEST(UrdfLoader, Amos2ServoLimits) {

@@ -46,6 +46,11 @@ struct RobotLayout {
   static RobotLayout find(const RobotModel& model);
 
   bool is_foot(int link, int shape) const { return foot_shape[link][shape]; }
+  // femur plus tibia of a leg with all its joints: CTr to FTi plus FTi to the farthest point
+  // of its feet [m] (table i counts 6 + 11.5 cm; the 3.5 cm coxa is the hip, not the leg)
+  double leg_length(const RobotModel& model, int leg) const;
+  // the mean over the legs that have all their joints; 0 without legs [m]
+  double mean_leg_length(const RobotModel& model) const;
   const Foot& leg_foot(int leg) const { return feet[legs[leg].foot]; }
   // the parts the sensors and the controller read: every joint and sensor; throws an Error
   // naming the first one missing

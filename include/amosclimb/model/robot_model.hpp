@@ -68,8 +68,6 @@ struct RobotModel {
   double total_mass() const;
   // link frames in the model frame for the given joint angles (one per joint)
   std::vector<Pose> link_poses(const std::vector<double>& angles) const;
-  // femur plus tibia of one leg: CTr to FTi plus FTi to the foot tip [m] (table i)
-  double leg_length(const std::string& leg) const;
 };
 
 const char* to_string(SensorType type);

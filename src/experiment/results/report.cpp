@@ -3,28 +3,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "amosclimb/model/robot_layout.hpp"
 #include "result_json.hpp"
 
 namespace amosclimb {
-namespace {
-
-// the legs present in the model, by their TC joints
-std::vector<std::string> leg_names(const RobotModel& model) {
-  std::vector<std::string> legs;
-  for (const auto& j : model.joints) {
-    const auto pos = j.name.rfind("_TC");
-    if (pos != std::string::npos && pos + 3 == j.name.size()) legs.push_back(j.name.substr(0, pos));
-  }
-  return legs;
-}
-
-}  // namespace
 
 double mean_leg_length(const RobotModel& model) {
-  const auto legs = leg_names(model);
-  double sum = 0.0;
-  for (const auto& l : legs) sum += model.leg_length(l);
-  return legs.empty() ? 0.0 : sum / legs.size();
+  return RobotLayout::find(model).mean_leg_length(model);
 }
 
 std::string limit_result_json(const LimitResult& r, double leg_length_m) {
