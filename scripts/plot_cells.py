@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""One-factor-at-a-time study: the rate of every cell as a bar, beside the nominal cell.
+"""One-factor-at-a-time study: the rate of every cell as a bar with its Wilson 95 % interval,
+a panel per height, the nominal cell in green; each bar labelled with its full key and value.
 
-usage: plot_cells.py SWEEP_DIR NOMINAL_KEY=VALUE,... [OUT.png]
+usage: plot_cells.py SWEEP_DIR [OUT]   (OUT's extension picks the format: .png, .pdf, .svg)
 """
 import json
 import sys
@@ -16,7 +17,7 @@ HEIGHT = "world.step_obstacle.height"
 
 def main():
     if len(sys.argv) < 2:
-        sys.exit("usage: plot_cells.py SWEEP_DIR [OUT.png]")
+        sys.exit("usage: plot_cells.py SWEEP_DIR [OUT]")
     sweep = sys.argv[1]
     out = sys.argv[2] if len(sys.argv) > 2 else sweep + "/cells.png"
     with open(sweep + "/summary.json") as f:
@@ -26,7 +27,8 @@ def main():
                              squeeze=False)
     for ax, h in zip(axes[:, 0], heights):
         cells = [c for c in summary["cells"] if c["values"].get(HEIGHT) == h]
-        names = [", ".join(f"{v}" for k, v in c["values"].items() if k != HEIGHT) for c in cells]
+        names = [", ".join(f"{v}" if k == "variant" else f"{k} {v}"
+                           for k, v in c["values"].items() if k != HEIGHT) for c in cells]
         rates = [100 * c["rate"] for c in cells]
         lo = [100 * (c["rate"] - c["wilson95"][0]) for c in cells]
         hi = [100 * (c["wilson95"][1] - c["rate"]) for c in cells]
@@ -38,7 +40,7 @@ def main():
         ax.set_ylabel("success: climbed or reached [%]")
         ax.set_title(f"{summary.get('experiment', '')}: {100 * h:.0f} cm" if h else "")
     fig.tight_layout()
-    fig.savefig(out)
+    fig.savefig(out, bbox_inches="tight")
     print("plot:", out)
 
 

@@ -1,8 +1,11 @@
 #!/usr/bin/python3
-"""Success rate against step height with Wilson 95 % intervals, one curve per combination of
-the other varied keys, and the reference's points where it measured.
+"""Success rate against step height: a marker per measured height with its Wilson 95 %
+interval (no lines between sparse heights), one series per combination of the other varied
+keys, offset sideways so none hides another, and the reference's points where it measured.
+A limit search's fitted curve spans its searched range.
 
-usage: plot_sweep.py SWEEP_DIR [OUT.png]   (reads SWEEP_DIR/summary.json)
+usage: plot_sweep.py SWEEP_DIR [OUT]   (reads SWEEP_DIR/summary.json; OUT's extension picks
+the format: .png, .pdf, .svg)
 """
 import json
 import os
@@ -17,8 +20,12 @@ HEIGHT = "world.step_obstacle.height"
 LEG_LENGTH_CM = 17.5
 
 
+MARKERS = "osD^vP*Xph<>"
+
+
 def short(key):
-    return "height" if key == HEIGHT else key.rsplit(".", 1)[-1]
+    """the legend names keys in full; only the height is shortened"""
+    return "height" if key == HEIGHT else key
 
 
 def curves(summary):
@@ -52,7 +59,8 @@ def fit_plot(limit, ax):
     fit = limit["fit"]
     if not fit["valid"]:
         return
-    xs = [9 + 0.05 * i for i in range(241)]
+    lo, hi = (100 * v for v in limit.get("search_range_m", [0.09, 0.21]))
+    xs = [lo + (hi - lo) * i / 240 for i in range(241)]
     ys = [100 / (1 + math.exp(-(fit["b0"] + fit["b1_per_cm"] * (x - 100 * fit["centre_m"]))))
           for x in xs]
     ax.plot(xs, ys, "-", color="gray", lw=1, label="logistic fit")
@@ -63,14 +71,24 @@ def fit_plot(limit, ax):
 
 
 def height_plot(summary, ax, limit=None):
-    for i, (rest, cells) in enumerate(curves(summary).items()):
+    groups = curves(summary)
+    heights = sorted({100 * c["values"][HEIGHT] for c in summary["cells"]})
+    gaps = [b - a for a, b in zip(heights, heights[1:])]
+    # series side by side within a fifth of the smallest spacing, so none covers another
+    spread = 0.2 * (min(gaps) if gaps else 1.0)
+    n = len(groups)
+    for i, (rest, cells) in enumerate(groups.items()):
         cells = sorted(cells, key=lambda c: c["values"][HEIGHT])
         h = [100 * c["values"][HEIGHT] for c in cells]
         r = [100 * c["rate"] for c in cells]
         lo = [100 * (c["rate"] - c["wilson95"][0]) for c in cells]
         hi = [100 * (c["wilson95"][1] - c["rate"]) for c in cells]
-        dx = 0.04 * (i - (len(curves(summary)) - 1) / 2)
-        ax.errorbar([x + dx for x in h], r, yerr=[lo, hi], fmt="o-", capsize=3, label=label(rest))
+        dx = spread * (i - (n - 1) / 2) / max(1, n - 1) * 2 if n > 1 else 0.0
+        # a line only where heights are dense enough to read as a curve (never over a fit)
+        dense = len(h) > 8 and not limit
+        ax.errorbar([x + dx for x in h], r, yerr=[lo, hi], fmt=MARKERS[i % len(MARKERS)],
+                    ls="-" if dense else "none", lw=0.8, capsize=3, ms=5, mfc="none" if i % 2 else None,
+                    label=label(rest))
     ref = [c for c in summary["cells"] if c.get("reference")]
     if ref:
         ax.plot([100 * c["values"][HEIGHT] for c in ref],
@@ -83,7 +101,11 @@ def height_plot(summary, ax, limit=None):
     top = ax.secondary_xaxis("top", functions=(lambda x: 100 * x / LEG_LENGTH_CM,
                                                  lambda p: p * LEG_LENGTH_CM / 100))
     top.set_xlabel("% of leg length")
-    ax.legend(loc="best", fontsize=7, framealpha=0.85)
+    # the legend beside the axes when it is long, so it hides no point
+    if n > 4 or max(len(label(r)) for r in groups) > 30:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), fontsize=7, frameon=False)
+    else:
+        ax.legend(loc="lower left", fontsize=7, framealpha=0.85)
 
 
 def main():
@@ -93,7 +115,7 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else sweep + "/success_rate.png"
     with open(sweep + "/summary.json") as f:
         summary = json.load(f)
-    fig, ax = plt.subplots(figsize=(6, 3.8), dpi=100)
+    fig, ax = plt.subplots(figsize=(7.5, 3.8), dpi=100)
     limit = None
     if os.path.exists(sweep + "/limit.json"):
         with open(sweep + "/limit.json") as f:
@@ -106,7 +128,7 @@ def main():
     ax.set_title(summary.get("experiment", ""))
     ax.grid(alpha=0.3)
     fig.tight_layout()
-    fig.savefig(out)
+    fig.savefig(out, bbox_inches="tight")
     print("plot:", out)
 
 

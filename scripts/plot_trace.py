@@ -2,7 +2,8 @@
 """A Fig. 5-style figure from a climbing trace: TC, CTr, FTi and FC of the left front leg,
 the ultrasonic signal and the backbone output, with the phases shaded.
 
-usage: plot_trace.py TRACE.csv [OUT.png]   (a trace from `amosclimb run ... --trace`)
+usage: plot_trace.py TRACE.csv [OUT]   (a trace from `amosclimb run ... --trace`; OUT's
+extension picks the format: .png, .pdf, .svg)
 """
 import csv
 import sys

@@ -25,7 +25,7 @@ sweep() {
   local name=$1
   rm -rf "out/$name"
   SECONDS=0
-  "$bin" sweep "experiments/$name.yaml" --out "out/$name" --quiet | tee "out/$name.txt"
+  "$bin" sweep "experiments/$name.yaml" --out "out/$name" | tee "out/$name.txt"
   echo "$name: ${SECONDS} s wall" | tee -a "out/$name.txt"
 }
 
@@ -41,7 +41,7 @@ for study in "${studies[@]}"; do
       cp out/ablation.txt "$results/ablation_table.txt" ;;
     limit)
       rm -rf out/limit
-      "$bin" limit experiments/limit.yaml --out out/limit --quiet | tee out/limit.txt
+      "$bin" limit experiments/limit.yaml --out out/limit | tee out/limit.txt
       keep limit out/limit
       cp out/limit/limit.json "$results/limit.json"
       cp out/limit.txt "$results/limit_table.txt" ;;
@@ -108,7 +108,7 @@ for study in "${studies[@]}"; do
       for f in experiments/tuning/bjc_*.yaml; do
         name=$(basename "$f" .yaml)
         rm -rf "out/tuning/$name"
-        "$bin" sweep "$f" --out "out/tuning/$name" --quiet | tee "$results/tuning/${name}_table.txt"
+        "$bin" sweep "$f" --out "out/tuning/$name" | tee "$results/tuning/${name}_table.txt"
       done ;;
     *) echo "studies.sh: unknown study '$study'" >&2; exit 2 ;;
   esac

@@ -2,6 +2,7 @@
 // reference of every scenario key.
 #include <iostream>
 
+#include "amosclimb/experiment/outcome.hpp"
 #include "amosclimb/experiment/scenario.hpp"
 #include "commands.hpp"
 
@@ -18,7 +19,13 @@ Action add_config_command(CLI::App& app) {
       ->allow_extra_args(false);
   cmd->add_flag("--reference", *reference,
                 "print every scenario key with its type, unit, default and meaning (markdown)");
-  return [scenario, sets, reference] {
+  auto outcomes = std::make_shared<bool>(false);
+  cmd->add_flag("--outcomes", *outcomes, "print every trial outcome and its meaning (markdown)");
+  return [scenario, sets, reference, outcomes] {
+    if (*outcomes) {
+      std::cout << outcome_reference_markdown();
+      return 0;
+    }
     if (*reference) {
       std::cout << scenario_reference_markdown(*scenario);
       return 0;

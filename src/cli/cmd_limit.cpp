@@ -114,7 +114,8 @@ int limit(const LimitArgs& a) {
   write_atomically(o.out_dir + "/limit.json", limit_result_json(r, leg));
   Experiment by_height = e;  // the summary's cells are the heights the search visited
   by_height.factors = {Factor{kHeightKey, {}, {}, {}}};
-  finish_summary({o.out_dir}, o.out_dir, by_height);
+  finish_summary({o.out_dir}, o.out_dir, by_height, a.quiet, true);
+  if (a.quiet) return 0;
   print_result(r, e, leg);
   std::cout << "limit: " << o.out_dir << "/limit.json\n";
   return 0;
@@ -130,7 +131,7 @@ Action add_limit_command(CLI::App& app) {
   cmd->add_option("--target", a->targets, "success rates to locate (default 0.5,0.95)");
   cmd->add_option("--out", a->out, "output directory (default out/NAME)");
   cmd->add_option("--jobs", a->jobs, "parallel trials (default: all cores)");
-  cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  cmd->add_flag("--quiet", a->quiet, "print nothing but errors");
   return [a] { return limit(*a); };
 }
 

@@ -130,11 +130,12 @@ int run(const RenderOptions& o) {
   std::vector<std::string> sets = o.sets;
   std::string scenario_path = o.scenario;
   std::uint64_t seed = parse_seed("--seed", o.seed);
+  std::optional<Replay> replay;
   if (!o.from.empty()) {
-    const Replay replay = prepare_replay(o.from, o.trial);
-    scenario_path = replay.scenario;
-    sets.insert(sets.begin(), replay.sets.begin(), replay.sets.end());
-    seed = replay.seed;
+    replay = prepare_replay(o.from, o.trial);
+    scenario_path = replay->scenario;
+    sets.insert(sets.begin(), replay->sets.begin(), replay->sets.end());
+    seed = replay->seed;
   }
   if (scenario_path.empty())
     throw Error("render: error: needs a SCENARIO.yaml or --from DIR --trial ID");
@@ -156,7 +157,8 @@ int run(const RenderOptions& o) {
   sink.out_dir = o.out;
   sink.video_path = o.video;
   sink.fps = o.fps;
-  sink.name = scenario.name;
+  const std::string name = cell_name(scenario, o.sets, replay);
+  sink.name = name;
   sink.overlay = o.overlay;
   const auto frames = load_frame_sink(model, sink);
   TrialHooks hooks;
@@ -172,7 +174,7 @@ int run(const RenderOptions& o) {
   frames->finish(to_string(r.outcome));
   const double finish_s = seconds_since(finish_start);
 
-  std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
+  std::cout << name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
             << " s (seed " << r.seed << "), " << frames->count() << " frames "
             << (o.out.empty() ? "into " + o.video : "in " + o.out)
             << (o.out.empty() || o.video.empty() ? "" : " and " + o.video) << ", wall time "

@@ -74,7 +74,8 @@ int run(const RunOptions& o) {
   if (o.json) {
     std::cout << trial_result_json(r, scenario.name) << "\n";
   } else {
-    std::cout << scenario.name << ": " << to_string(r.outcome) << " after " << r.sim_time_s
+    std::cout << cell_name(scenario, o.sets, replay) << ": " << to_string(r.outcome) << " after "
+              << r.sim_time_s
               << " s (seed " << r.seed << "), real-time factor " << r.real_time_factor
               << ", max torque ratio " << r.max_torque_ratio << " (" << r.max_torque_joint << ")\n";
     if (!r.message.empty()) std::cout << "  " << r.message << "\n";

@@ -15,9 +15,12 @@ namespace {
 
 struct SweepArgs {
   std::string experiment;
+  CommandLineArgs command_line;
+  std::string heights;
   std::string out;
   int jobs = 0;
   bool resume = false;
+  bool force = false;
   std::string shard;
   int shard_count = 0;
   bool quiet = false;
@@ -50,14 +53,29 @@ std::string id_list(const std::vector<std::string>& ids) {
   return ids.size() > 10 ? t + ", ..." : t;
 }
 
-int sweep(const SweepArgs& a) {
-  const Experiment e = load_experiment(a.experiment);
+// a finished sweep is not run again by accident: --resume completes it, --force reruns it
+// (a directory of another experiment is refused by the sweep itself, naming it)
+void refuse_finished(const std::string& dir, const SweepArgs& a, const Experiment& e) {
+  if (a.resume && a.force) throw Error("--force: error: give --resume or --force, not both");
+  if (a.resume || a.force || !std::filesystem::exists(dir + "/summary.json")) return;
+  if (!std::filesystem::exists(dir + "/sweep.json") ||
+      read_sweep_meta(dir).config_hash != experiment_hash(e))
+    return;
+  throw Error(located(dir, 0,
+                      "holds a finished sweep (summary.json); --resume runs only missing "
+                      "trials, --force runs every trial again"));
+}
+
+int sweep(SweepArgs a) {
+  if (!a.heights.empty()) a.command_line.heights = parse_heights(a.heights);
+  const Experiment e = load_experiment(a.experiment, a.command_line);
   if (a.count) {
     std::cout << expand_trials(e).size() << "\n";
     return 0;
   }
   SweepOptions o;
   o.out_dir = a.out.empty() ? "out/" + e.name : a.out;
+  refuse_finished(o.out_dir, a, e);
   o.jobs = a.jobs;
   o.resume = a.resume;
   o.progress = !a.quiet;
@@ -66,15 +84,17 @@ int sweep(const SweepArgs& a) {
   if (!(a.max_wall >= 0)) throw Error("--max-wall: error: must not be negative");
   o.max_wall_s = a.max_wall;
   const SweepReport report = run_sweep(e, o);
-  std::cerr << "ran " << report.ran << " trials (shard " << o.shard.index << "/" << o.shard.count
-            << ")\n";
+  if (!a.quiet) {
+    std::cerr << "ran " << report.ran << " trials (shard " << o.shard.index << "/"
+              << o.shard.count << ")\n";
+  }
   if (!report.missing.empty()) {
     std::cerr << "sweep: error: " << report.missing.size()
               << " trials have no record (their worker was stopped from outside): "
               << id_list(report.missing) << "; rerun them with --resume\n";
     return 1;
   }
-  finish_summary({o.out_dir}, o.out_dir, e);
+  finish_summary({o.out_dir}, o.out_dir, e, a.quiet);
   if (!report.errors.empty()) {
     std::cerr << "sweep: error: " << report.errors.size()
               << " trials could not run (outcome 'error', see their records): "
@@ -127,17 +147,30 @@ Action add_sweep_command(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
   cmd->add_option("experiment", a->experiment, "the experiment YAML")->required();
   cmd->add_option("--out", a->out, "output directory (default out/NAME)");
+  cmd->add_option("--set", a->command_line.sets,
+                  "override a scenario value for every trial: dotted.key=value (after the "
+                  "file's set)")
+      ->allow_extra_args(false);
+  cmd->add_option("--heights", a->heights,
+                  "step heights [m], comma-separated, instead of the file's (e.g. 0.09,0.11)");
+  auto* trials = cmd->add_option("--trials", a->command_line.trials,
+                                 "trials per cell, instead of the file's");
   cmd->add_option("--jobs", a->jobs, "parallel trials (default: all cores)");
   cmd->add_flag("--resume", a->resume, "skip trials already recorded in --out");
+  cmd->add_flag("--force", a->force, "run every trial again in an --out that holds a finished sweep");
   cmd->add_option("--shard", a->shard, "run only share I of N (0-based I/N)");
   cmd->add_option("--shard-count", a->shard_count,
                   "N for index-only schedulers (JOB_COMPLETION_INDEX)");
-  cmd->add_flag("--quiet", a->quiet, "no progress lines");
+  cmd->add_flag("--quiet", a->quiet, "print nothing but errors");
   cmd->add_flag("--count", a->count, "print the number of trials and exit");
   cmd->add_option("--max-wall", a->max_wall,
                   "wall-clock guard per trial [s]: past it a trial ends as a timeout (0: none)")
       ->capture_default_str();
-  return [a] { return sweep(*a); };
+  return [a, trials] {
+    if (trials->count() > 0 && a->command_line.trials == 0)
+      throw Error("--trials 0: error: must be 1..100000");
+    return sweep(*a);
+  };
 }
 
 Action add_merge_command(CLI::App& app) {
@@ -155,7 +188,7 @@ Action add_merge_command(CLI::App& app) {
                             "holds another experiment (hash " + other.config_hash + ", " +
                                 dirs->front() + " has " + meta.config_hash + ")"));
     }
-    const Experiment e = load_experiment(meta.experiment);
+    const Experiment e = load_experiment(meta.experiment, meta.command_line);
     check_complete(*dirs, e);
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);

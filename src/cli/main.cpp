@@ -21,7 +21,7 @@ std::string subcommand_list(CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"amosclimb: AMOS II reactive climbing simulator"};
+  CLI::App app{"amosclimb: AMOS II reactive climbing simulator", "amosclimb"};
   const bool mujoco = amosclimb::engine_available(amosclimb::Engine::kMujoco);
   app.set_version_flag("--version", std::string("amosclimb ") + AMOSCLIMB_VERSION +
                                         " (engines: ode" + (mujoco ? " mujoco)" : ")"));

@@ -1,6 +1,7 @@
 #pragma once
 // a recorded sweep trial, found again: its scenario, overrides and seed.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,5 +18,11 @@ struct Replay {
 
 // checks that the experiment, scenario and urdf still hash to the recorded configuration
 Replay prepare_replay(const std::string& dir, const std::string& trial);
+
+// what a trial ran, for the console and the frame overlay: a replayed trial's id
+// ("h0.130_t007"), else the step height and the command line's settings ("h0.140
+// controller.bjc.enabled=false"), else the scenario's name
+std::string cell_name(const Scenario& s, const std::vector<std::string>& sets,
+                      const std::optional<Replay>& replay);
 
 }  // namespace amosclimb::cli

@@ -2,7 +2,9 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -35,10 +37,10 @@ std::string first_lines(const std::string& path, int max_lines) {
 }  // namespace
 
 void run_plot(const std::string& script, const std::vector<std::string>& args,
-              const std::string& product) {
+              const std::string& product, bool quiet) {
   const std::string path = scripts_dir() + "/" + script;
   if (!std::filesystem::exists(path)) {
-    std::cerr << "note: no plot (" << path << " is not installed)\n";
+    if (!quiet) std::cerr << "note: no plot (" << path << " is not installed)\n";
     return;
   }
   // debian's python3-matplotlib belongs to /usr/bin/python3, which may not be first on the path
@@ -52,14 +54,14 @@ void run_plot(const std::string& script, const std::vector<std::string>& args,
   const int status = std::system(cmd.c_str());
   if (status != 0) {
     std::cerr << "note: the plot script " << script << " failed:\n" << first_lines(err, 4);
-  } else {
+  } else if (!quiet) {
     std::cout << "plot: " << product << "\n";
   }
   std::filesystem::remove(err);
 }
 
 SweepSummary finish_summary(const std::vector<std::string>& dirs, const std::string& out,
-                            const Experiment& e) {
+                            const Experiment& e, bool quiet, bool by_height) {
   const auto records = read_records(dirs);
   if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
   const std::string hash = records.front().config_hash;
@@ -70,11 +72,23 @@ SweepSummary finish_summary(const std::vector<std::string>& dirs, const std::str
           "was made with another configuration (hash " + r.config_hash + " vs " + hash + ")"));
     }
   }
-  const SweepSummary s = summarize(records, e.name, hash, &e);
+  SweepSummary s = summarize(records, e.name, hash, &e);
+  if (by_height) {
+    const auto height = [](const CellSummary& c) {
+      for (const auto& [k, v] : c.values) {
+        if (k == kHeightKey) return std::strtod(v.c_str(), nullptr);
+      }
+      return 0.0;
+    };
+    std::stable_sort(s.cells.begin(), s.cells.end(),
+                     [&](const auto& a, const auto& b) { return height(a) < height(b); });
+  }
   write_results(s, records, out);
-  std::cout << summary_table(s);
-  std::cout << "summary: " << out << "/summary.json\n";
-  run_plot("plot_sweep.py", {out}, out + "/success_rate.png");
+  if (!quiet) {
+    std::cout << summary_table(s);
+    std::cout << "summary: " << out << "/summary.json\n";
+  }
+  run_plot("plot_sweep.py", {out}, out + "/success_rate.png", quiet);
   return s;
 }
 

@@ -9,11 +9,13 @@
 namespace amosclimb::cli {
 
 // summarises the records of dirs into out (summary.json, summary.csv, trials.csv), prints the
-// table and draws the success-rate plot
+// table (unless quiet) and draws the success-rate plot
+// (limit: cells sorted by height rather than in sampling order)
 SweepSummary finish_summary(const std::vector<std::string>& dirs, const std::string& out,
-                            const Experiment& e);
-// runs a plot script of the installed scripts; prints its own error when it fails
+                            const Experiment& e, bool quiet = false, bool by_height = false);
+// runs a plot script of the installed scripts; prints its own error when it fails, and the
+// product's path unless quiet
 void run_plot(const std::string& script, const std::vector<std::string>& args,
-              const std::string& product);
+              const std::string& product, bool quiet = false);
 
 }  // namespace amosclimb::cli

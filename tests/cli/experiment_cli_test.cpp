@@ -34,7 +34,7 @@ bool empty_or_missing(const std::string& dir) {
 TEST(CliExperiment, TwoByTwoVaryGoesThroughCompareAndCheck) {
   const std::string dir = test::temp_dir("cli_vary");
   const std::string e = vary_experiment(dir);
-  const auto r = run_cli("sweep " + e + " --out " + dir + "/a --quiet --jobs 2");
+  const auto r = run_cli("sweep " + e + " --out " + dir + "/a --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // the table has a column per varied key; 12.5 cm keeps its digit
   EXPECT_NE(r.out.find("height"), std::string::npos) << r.out;
@@ -162,6 +162,36 @@ TEST(CliExperiment, ASecondSweepIntoABusyDirectoryIsRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("another sweep is writing to this directory"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir + "/out/trials"));
+}
+
+TEST(CliExperiment, QuietPrintsNothingAndTheLockGoesWithTheSweep) {
+  const std::string dir = test::temp_dir("cli_quiet");
+  const std::string e = vary_experiment(dir);
+  const auto r = run_cli("sweep " + e + " --out " + dir + "/out --quiet --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  EXPECT_EQ(r.err, "");
+  EXPECT_TRUE(fs::exists(dir + "/out/summary.json"));
+  EXPECT_FALSE(fs::exists(dir + "/out/.lock"));
+}
+
+TEST(CliExperiment, AFinishedOutIsRefusedWithoutResumeOrForce) {
+  const std::string dir = test::temp_dir("cli_finished");
+  const std::string e = vary_experiment(dir);
+  ASSERT_EQ(run_cli("sweep " + e + " --out " + dir + "/out --quiet --jobs 2").exit_code, 0);
+  const auto stamp = fs::last_write_time(dir + "/out/trials/h0.090_friction0.8_t000.json");
+  const auto again = run_cli("sweep " + e + " --out " + dir + "/out --quiet");
+  EXPECT_EQ(again.exit_code, 2);
+  EXPECT_EQ(again.err, dir + "/out: error: holds a finished sweep (summary.json); --resume runs "
+                             "only missing trials, --force runs every trial again\n");
+  // --resume has nothing left to run; --force runs every trial again
+  const auto resumed = run_cli("sweep " + e + " --out " + dir + "/out --resume --jobs 2");
+  EXPECT_EQ(resumed.exit_code, 0) << resumed.err;
+  EXPECT_NE(resumed.err.find("ran 0 trials"), std::string::npos) << resumed.err;
+  EXPECT_EQ(fs::last_write_time(dir + "/out/trials/h0.090_friction0.8_t000.json"), stamp);
+  const auto forced = run_cli("sweep " + e + " --out " + dir + "/out --force --jobs 2");
+  EXPECT_EQ(forced.exit_code, 0) << forced.err;
+  EXPECT_NE(forced.err.find("ran 4 trials"), std::string::npos) << forced.err;
 }
 
 TEST(CliExperiment, ConfigFillsEveryDefault) {

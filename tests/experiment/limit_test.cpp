@@ -1,5 +1,6 @@
 // the adaptive limit search on synthetic success curves (no physics).
 #include "amosclimb/experiment/limit.hpp"
+#include "amosclimb/experiment/report.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,6 +71,22 @@ TEST(Limit, ReportsNoCurveWhenEverythingClimbs) {
   EXPECT_FALSE(r.converged);
   EXPECT_EQ(r.note, "trial budget spent");
   EXPECT_LE(r.trials, 40);
+}
+
+// the plot draws the fitted curve over the range searched, so limit.json records it
+TEST(Limit, RecordsTheSearchedRange) {
+  LimitConfig c;
+  c.lo_m = 0.05;
+  c.hi_m = 0.4;
+  c.min_trials = 20;
+  c.max_trials = 40;
+  const LimitResult r = search_limit(
+      c, {0.5}, [](const std::vector<double>& h) { return std::vector<bool>(h.size(), true); });
+  EXPECT_EQ(r.lo_m, 0.05);
+  EXPECT_EQ(r.hi_m, 0.4);
+  EXPECT_NE(limit_result_json(r, 0.175).find("\"search_range_m\": [\n    0.05,\n    0.4\n  ]"),
+            std::string::npos)
+      << limit_result_json(r, 0.175);
 }
 
 }  // namespace

@@ -236,9 +236,9 @@ std::string between(const std::string& text, const std::string& begin, const std
   return text.substr(a + begin.size(), b - a - begin.size());
 }
 
-// the README's experiment example is a valid experiment
-TEST(Readme, ExperimentExampleLoads) {
-  const std::string readme = test::read_file(test::source_path("README.md"));
+// the user guide's experiment example is a valid experiment
+TEST(Docs, ExperimentExampleLoads) {
+  const std::string readme = test::read_file(test::source_path("docs/guide/experiments.md"));
   std::string yaml = between(readme, "```yaml\nname: friction_study", "```");
   ASSERT_FALSE(yaml.empty());
   yaml = "name: friction_study" + yaml;
@@ -254,13 +254,13 @@ TEST(Readme, ExperimentExampleLoads) {
   EXPECT_EQ(expand_cells(e).size(), 72u);
 }
 
-// the README's scenario reference is the generated one
-TEST(Readme, ScenarioReferenceIsCurrent) {
-  const std::string readme = test::read_file(test::source_path("README.md"));
-  const std::string table =
-      between(readme, "<!-- scenario-reference:begin -->\n", "<!-- scenario-reference:end -->");
-  EXPECT_EQ(table, scenario_reference_markdown())
-      << "regenerate with: amosclimb config --reference";
+// the docs' scenario reference ends with the generated table
+TEST(Docs, ScenarioReferenceIsCurrent) {
+  const std::string doc = test::read_file(test::source_path("docs/reference/scenario-keys.md"));
+  const std::string table = scenario_reference_markdown();
+  ASSERT_GE(doc.size(), table.size());
+  EXPECT_EQ(doc.substr(doc.size() - table.size()), table)
+      << "regenerate with: scripts/docs-reference.sh";
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// binomial statistics against published worked examples.
+// binomial statistics against published worked examples; the rank test against enumeration.
 #include "amosclimb/experiment/stats.hpp"
 
 #include <gtest/gtest.h>
@@ -34,6 +34,38 @@ TEST(Fisher, MatchesTheTextbookTable) {
   EXPECT_NEAR(fisher_exact_two_sided(1, 10, 11, 14), 0.002759, 1e-6);
   EXPECT_NEAR(fisher_exact_two_sided(20, 20, 20, 20), 1.0, 1e-12);
   EXPECT_LT(fisher_exact_two_sided(20, 20, 10, 20), 0.001);
+}
+
+TEST(Fisher, SmallestPIsAllAgainstNone) {
+  EXPECT_NEAR(fisher_smallest_p(3, 3), 0.1, 1e-12);  // 2 / C(6, 3)
+  EXPECT_LT(fisher_smallest_p(20, 20), 1e-10);
+}
+
+// p values enumerated over every split of the pooled midranks (python, itertools)
+TEST(MannWhitney, MatchesTheEnumeratedExactP) {
+  EXPECT_NEAR(mann_whitney_p({1, 2, 3}, {4, 5, 6}), 0.1, 1e-12);
+  EXPECT_NEAR(mann_whitney_p({61.2, 55.0, 70.3, 66.1, 58.8}, {72.0, 70.3, 80.1, 69.0, 77.7, 90.2}),
+              0.010822510822510822, 1e-12);  // a tie at 70.3
+  EXPECT_NEAR(mann_whitney_p({51.8, 52.0, 49.9, 55.1}, {51.8, 53.3, 56.0, 60.2, 58.1}),
+              0.12698412698412698, 1e-12);
+  EXPECT_EQ(mann_whitney_p({}, {1, 2}), 1.0);
+  EXPECT_NEAR(mann_whitney_p({1, 2, 3}, {1, 2, 3}), 1.0, 1e-12);
+}
+
+TEST(MannWhitney, LargeSamplesUseTheNormalApproximation) {
+  std::vector<double> a, b;
+  for (int i = 0; i < 40; ++i) {
+    a.push_back(i);
+    b.push_back(i + 10.5);
+  }
+  // rank sum 1255 against its mean 1620 and sd sqrt(40 x 40 x 81 / 12): z 3.512
+  EXPECT_NEAR(mann_whitney_p(a, b), 0.000444390, 1e-8);
+  EXPECT_NEAR(mann_whitney_p(a, a), 1.0, 1e-9);
+}
+
+TEST(MannWhitney, SmallestPIsTwoSplitsOfAll) {
+  EXPECT_NEAR(mann_whitney_smallest_p(3, 3), 0.1, 1e-12);
+  EXPECT_NEAR(mann_whitney_smallest_p(2, 2), 2.0 / 6, 1e-12);
 }
 
 }  // namespace

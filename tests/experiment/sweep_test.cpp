@@ -230,7 +230,7 @@ TEST_F(SweepTest, AnErrorInAWorkerIsItsOwnOutcomeAndRetriedOnResume) {
   test::write_file(out + "/trials/h0.130_t001.json", record);
   const std::string before = test::read_file(out + "/trials/h0.130_t001.json");
   ASSERT_NE(before.find("\"outcome\": \"error\""), std::string::npos);
-  const auto r = test::run_cli("sweep " + e + " --out " + out + " --quiet --resume");
+  const auto r = test::run_cli("sweep " + e + " --out " + out + " --resume");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("ran 1 trials"), std::string::npos) << r.err;
   EXPECT_EQ(test::read_file(out + "/trials/h0.130_t001.json").find("disk full"), std::string::npos);
@@ -403,7 +403,7 @@ TEST_F(SweepTest, SlurmArrayTaskRunsOnlyItsShare) {
   const std::string e = write_experiment(small_experiment());
   ::setenv("SLURM_ARRAY_TASK_ID", "1", 1);
   ::setenv("SLURM_ARRAY_TASK_COUNT", "2", 1);
-  const auto r = test::run_cli("sweep " + e + " --out " + path("task_1") + " --quiet --jobs 2");
+  const auto r = test::run_cli("sweep " + e + " --out " + path("task_1") + " --jobs 2");
   ::unsetenv("SLURM_ARRAY_TASK_ID");
   ::unsetenv("SLURM_ARRAY_TASK_COUNT");
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -76,6 +76,16 @@ struct LimitConfig {
   double precision_m = 0.005;       // stop when h50's 95 % half-width is below this [m]
 };
 
+// what `sweep` takes from its command line on top of the file; recorded in sweep.json so
+// resume, merge and replay load the same experiment
+struct CommandLineArgs {
+  std::vector<std::string> sets;  // --set dotted.key=value, applied after the file's `set`
+  std::vector<double> heights;    // --heights: the step heights [m], instead of the file's
+  int trials = 0;                 // --trials: per cell, instead of the file's; 0 = the file's
+  bool empty() const { return sets.empty() && heights.empty() && trials == 0; }
+  std::string text() const;  // as command-line flags, for the config hash and messages
+};
+
 struct Experiment {
   std::string source;
   std::string name;
@@ -88,10 +98,13 @@ struct Experiment {
   std::optional<Reference> reference;
   Values reference_cells;  // the varied values where the reference applies (besides height)
   LimitConfig limit;
-  std::string canonical;  // resolved yaml, for the config hash
+  CommandLineArgs command_line;
+  std::string canonical;  // resolved yaml (and command line), for the config hash
 };
 
-Experiment load_experiment(const std::string& path);
+Experiment load_experiment(const std::string& path, const CommandLineArgs& args = {});
+// parses "0.09,0.11" for --heights; throws naming the flag
+std::vector<double> parse_heights(const std::string& text);
 Reference load_reference(const std::string& path);
 
 // one cell of the factorial: the values of the varied keys

@@ -45,6 +45,7 @@ struct LimitResult {
   int rounds = 0;
   bool converged = false;  // h50 within the precision before the budget ran out
   std::string note;        // why the search stopped
+  double lo_m = 0.0, hi_m = 0.0;  // the searched range [m]
 };
 
 // runs a batch of trials at the given heights; returns whether each one succeeded

@@ -17,7 +17,18 @@ enum class Outcome {
   kReached
 };
 
+// every outcome, in the order summaries list them
+inline constexpr Outcome kAllOutcomes[] = {
+    Outcome::kCompleted, Outcome::kClimbed,          Outcome::kStuck, Outcome::kFell,
+    Outcome::kTimeout,   Outcome::kNumericalFailure, Outcome::kError, Outcome::kReached};
+
 const char* to_string(Outcome o);
+// one line on what the outcome means (the generated reference)
+const char* outcome_meaning(Outcome o);
+// climbed and reached count as successes
+bool is_success(Outcome o);
+// the outcome reference as a markdown table
+std::string outcome_reference_markdown();
 // the inverse; returns false for an unknown name
 bool outcome_from_string(const std::string& name, Outcome& out);
 

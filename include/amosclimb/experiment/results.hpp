@@ -52,7 +52,6 @@ struct SweepSummary {
   std::string reference_label;
 };
 
-bool is_success(Outcome o);
 Quartiles quartiles(std::vector<double> values);
 
 // groups records by their cell, in the order of their first trial

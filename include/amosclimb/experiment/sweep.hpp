@@ -61,6 +61,7 @@ struct SweepMeta {
   std::string scenario;
   std::string config_hash;
   std::string version;
+  CommandLineArgs command_line;  // what sweep's command line added to the experiment file
 };
 SweepMeta read_sweep_meta(const std::string& dir);
 std::string sweep_meta_to_json(const SweepMeta& m);

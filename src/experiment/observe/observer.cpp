@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "amosclimb/core/time_text.hpp"
 #include "amosclimb/experiment/results.hpp"
 #include "amosclimb/world/body_law.hpp"
 
@@ -121,7 +122,7 @@ void TrialObserver::check_outcome(const World& world) {
     if (on_top_since_ < 0) on_top_since_ = t;
     if (t - on_top_since_ >= o.settle_s - 1e-9) {
       if (weight_missing(weight_share_.mean(), o).empty()) {
-        r_.time_to_climb_s = on_top_since_;
+        r_.time_to_climb_s = round_to_step(on_top_since_, scenario_.world.dt);
         return decide(o.goal ? Outcome::kReached : Outcome::kClimbed, r_.message);
       }
       on_top_since_ = t;  // the belly or a shin carried weight: hold again
@@ -130,12 +131,13 @@ void TrialObserver::check_outcome(const World& world) {
   }
   on_top_since_ = -1.0;
   if (stuck_.stuck(t, world.link_pose(layout_.trunk_rear).position.x(), o))
-    decide(Outcome::kStuck, "no forward progress for " + std::to_string(o.stuck_window_s) + " s");
+    decide(Outcome::kStuck, "no forward progress for " + seconds_text(o.stuck_window_s) + " s");
 }
 
 void TrialObserver::numerical_failure(const World& world) {
   decide(Outcome::kNumericalFailure,
-         "non-finite or runaway body state at t = " + std::to_string(world.time()) + " s");
+         "non-finite or runaway body state at t = " +
+             seconds_text(round_to_step(world.time(), scenario_.world.dt)) + " s");
 }
 
 TrialResult TrialObserver::finish(const World& world) {
@@ -149,7 +151,7 @@ TrialResult TrialObserver::finish(const World& world) {
     if (r.reason.empty()) r.reason = weight_missing(weight_share_.mean(), scenario_.outcome);
     if (r.reason.empty())
       r.reason =
-          "the hold of " + std::to_string(scenario_.outcome.settle_s) + " s was not complete";
+          "the hold of " + seconds_text(scenario_.outcome.settle_s) + " s was not complete";
   }
   const Pose p = world.link_pose(layout_.trunk_rear);
   const Vec3 d = p.position - start_pos_;
@@ -158,6 +160,7 @@ TrialResult TrialObserver::finish(const World& world) {
   r.lateral_drift_m = std::abs(d.x() * -heading.y() + d.y() * heading.x());
   r.heading_change_deg = wrap(yaw_of(p) - start_yaw_) * kRad2Deg;
   r.mean_speed_mps = r.sim_time_s > 0 ? r.distance_m / r.sim_time_s : 0.0;
+  r.sim_time_s = round_to_step(r.sim_time_s, scenario_.world.dt);
   r.trunk_height_m = p.position.z();
   r.trunk_height_drift_m = max_z_ >= min_z_ ? max_z_ - min_z_ : 0.0;
   r.all_feet_contact_fraction = control_steps_ ? double(all_contact_steps_) / control_steps_ : 0.0;

@@ -170,6 +170,8 @@ std::optional<HeightEstimate> height_at(const LogisticFit& f, double target) {
 LimitResult search_limit(const LimitConfig& config, const std::vector<double>& targets,
                          const BatchRunner& run) {
   LimitResult r;
+  r.lo_m = config.lo_m;
+  r.hi_m = config.hi_m;
   std::map<long, HeightCount> by_mm;
   std::vector<double> heights = spread(config, config.batch);
   while (true) {

@@ -336,6 +336,13 @@ std::vector<std::pair<std::string, json>> trial_row(const TrialRecord& r) {
   for (const auto& [k, v] : r.drawn) row.emplace_back("drawn." + k, typed(v));
   for (const char* k : {"id", "cell", "drawn", "overrides"}) j.erase(k);
   flatten(j, "", row);
+  // the rear trunk's final pose by name, not final_pose.0 .. 6
+  static const char* kPose[] = {"x", "y", "z", "qw", "qx", "qy", "qz"};
+  for (auto& [name, v] : row) {
+    if (name.rfind("final_pose.", 0) != 0) continue;
+    const std::string i = name.substr(11);
+    if (i.size() == 1 && i[0] >= '0' && i[0] <= '6') name = "final_pose." + std::string(kPose[i[0] - '0']);
+  }
   return row;
 }
 
@@ -364,10 +371,15 @@ std::string trials_csv(const std::vector<TrialRecord>& records) {
 }
 
 std::string sweep_meta_to_json(const SweepMeta& m) {
-  const json j{{"experiment", m.experiment},
-               {"scenario", m.scenario},
-               {"config_hash", m.config_hash},
-               {"version", m.version}};
+  json j{{"experiment", m.experiment},
+         {"scenario", m.scenario},
+         {"config_hash", m.config_hash},
+         {"version", m.version}};
+  if (!m.command_line.empty()) {
+    j["command_line"] = json{{"set", m.command_line.sets},
+                             {"heights", m.command_line.heights},
+                             {"trials", m.command_line.trials}};
+  }
   return j.dump(2) + "\n";
 }
 
@@ -378,8 +390,15 @@ SweepMeta read_sweep_meta(const std::string& dir) {
     throw Error(located(path, 0, "cannot open the sweep description (is this a sweep directory?)"));
   try {
     const auto j = json::parse(in);
-    return SweepMeta{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),
-                     j.at("config_hash").get<std::string>(), j.value("version", "")};
+    SweepMeta m{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),
+                j.at("config_hash").get<std::string>(), j.value("version", ""), {}};
+    if (j.contains("command_line")) {
+      const auto& c = j.at("command_line");
+      m.command_line.sets = c.at("set").get<std::vector<std::string>>();
+      m.command_line.heights = c.at("heights").get<std::vector<double>>();
+      m.command_line.trials = c.at("trials").get<int>();
+    }
+    return m;
   } catch (const json::exception& e) {
     throw Error(located(path, 0, std::string("bad sweep description: ") + e.what()));
   }

@@ -19,6 +19,7 @@ std::string limit_result_json(const LimitResult& r, double leg_length_m) {
   j["converged"] = r.converged;
   j["note"] = r.note;
   j["leg_length_m"] = leg_length_m;
+  j["search_range_m"] = {r.lo_m, r.hi_m};
   j["fit"] = {{"valid", r.fit.valid},
               {"centre_m", r.fit.centre_m},
               {"b0", r.fit.b0},

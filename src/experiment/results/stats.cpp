@@ -56,4 +56,80 @@ double fisher_exact_two_sided(int k1, int n1, int k2, int n2) {
   return std::min(1.0, p);
 }
 
+double fisher_smallest_p(int n1, int n2) {
+  if (n1 < 1 || n2 < 1) return 1.0;
+  return std::min(fisher_exact_two_sided(n1, n1, 0, n2), fisher_exact_two_sided(0, n1, n2, n2));
+}
+
+namespace {
+
+// doubled midranks of the pooled values: integers, ties share their mean rank
+std::vector<long> doubled_ranks(std::vector<double> pooled, const std::vector<double>& values) {
+  std::sort(pooled.begin(), pooled.end());
+  std::vector<long> ranks;
+  for (double v : values) {
+    const auto lo = std::lower_bound(pooled.begin(), pooled.end(), v) - pooled.begin();
+    const auto hi = std::upper_bound(pooled.begin(), pooled.end(), v) - pooled.begin();
+    ranks.push_back(lo + hi + 1);  // 2 x ((lo + 1) + hi) / 2
+  }
+  return ranks;
+}
+
+// P(|W - mean| >= |w - mean|) over every choice of n1 of the pooled ranks
+double exact_rank_sum_p(const std::vector<long>& pooled, int n1, long w) {
+  long total = 0;
+  for (long r : pooled) total += r;
+  // count[k][s]: subsets of k ranks summing to s, as probabilities' numerators
+  std::vector<std::vector<double>> count(n1 + 1, std::vector<double>(total + 1, 0.0));
+  count[0][0] = 1.0;
+  for (long r : pooled) {
+    for (int k = n1; k >= 1; --k) {
+      for (long s = total; s >= r; --s) count[k][s] += count[k - 1][s - r];
+    }
+  }
+  double all = 0.0, extreme = 0.0;
+  const double mean = static_cast<double>(total) * n1 / pooled.size();
+  const double observed = std::abs(w - mean);
+  for (long s = 0; s <= total; ++s) {
+    all += count[n1][s];
+    if (std::abs(s - mean) >= observed - 1e-9) extreme += count[n1][s];
+  }
+  return all > 0 ? std::min(1.0, extreme / all) : 1.0;
+}
+
+}  // namespace
+
+double mann_whitney_p(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.empty() || b.empty()) return 1.0;
+  std::vector<double> pooled = a;
+  pooled.insert(pooled.end(), b.begin(), b.end());
+  const std::vector<long> ranks = doubled_ranks(pooled, pooled);
+  long w = 0;
+  for (size_t i = 0; i < a.size(); ++i) w += ranks[i];
+  const int n1 = static_cast<int>(a.size()), n = static_cast<int>(pooled.size());
+  if (n <= 60) return exact_rank_sum_p(ranks, n1, w);
+  // normal approximation on the doubled ranks, with the tie correction
+  const double n2 = n - n1, mean = n1 * (n + 1.0);
+  double ties = 0.0;
+  std::vector<double> sorted = pooled;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < sorted.size();) {
+    size_t j = i;
+    while (j < sorted.size() && sorted[j] == sorted[i]) ++j;
+    const double t = static_cast<double>(j - i);
+    ties += t * t * t - t;
+    i = j;
+  }
+  const double var = 4.0 * n1 * n2 / 12.0 * ((n + 1.0) - ties / (static_cast<double>(n) * (n - 1)));
+  if (!(var > 0)) return 1.0;
+  const double z = std::abs(w - mean) / std::sqrt(var);
+  return std::min(1.0, std::erfc(z / std::sqrt(2.0)));
+}
+
+double mann_whitney_smallest_p(int n1, int n2) {
+  if (n1 < 1 || n2 < 1) return 1.0;
+  // two of the C(n1 + n2, n1) splits are as extreme as all of a below all of b
+  return std::min(1.0, 2.0 * std::exp(log_choose(n1 + n2, n1) * -1.0));
+}
+
 }  // namespace amosclimb

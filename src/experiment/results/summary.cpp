@@ -47,7 +47,13 @@ CellSummary finish_cell(CellSummary c, std::vector<double> times) {
   const Interval w = wilson_interval(c.successes, c.trials);
   c.wilson_lo = w.lo;
   c.wilson_hi = w.hi;
-  if (!times.empty()) c.time_to_climb_s = quartiles(times);
+  if (!times.empty()) {
+    // quartiles between whole steps, without the interpolation's float noise (51.4425, not
+    // 51.442499999999995)
+    Quartiles q = quartiles(times);
+    for (double* v : {&q.q1, &q.median, &q.q3}) *v = std::round(*v * 1e9) / 1e9;
+    c.time_to_climb_s = q;
+  }
   return c;
 }
 
@@ -68,8 +74,9 @@ int outcome_count(const CellSummary& c, const std::string& k) {
 
 std::string outcome_list(const CellSummary& c) {
   std::string o;
-  for (const auto& kv : c.outcomes)
-    o += (o.empty() ? "" : " ") + kv.first + "=" + std::to_string(kv.second);
+  for (const auto& kv : c.outcomes) {
+    if (kv.second > 0) o += (o.empty() ? "" : " ") + kv.first + "=" + std::to_string(kv.second);
+  }
   return o;
 }
 
@@ -78,10 +85,6 @@ std::string pad(const std::string& s, size_t width) {
 }
 
 }  // namespace
-
-bool is_success(Outcome o) {
-  return o == Outcome::kClimbed || o == Outcome::kReached;
-}
 
 Quartiles quartiles(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -149,6 +152,8 @@ SweepSummary summarize(const std::vector<TrialRecord>& records, const std::strin
       cells.emplace_back();
       cells.back().values = r.cell;
       if (e) cells.back().reference = reference_for(r.cell, *e);
+      // every outcome with its count, zeros included
+      for (const char* k : kOutcomes) cells.back().outcomes[k] = 0;
       times.emplace_back();
     }
     CellSummary& c = cells[i];

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -208,16 +209,25 @@ class DirLock {
     const std::string path = dir + "/.lock";
     fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
     if (fd_ < 0) throw Error(located(dir, 0, "cannot create the lock file .lock"));
-    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    // a lock on a file another sweep has just removed does not count
+    struct stat held {}, named {};
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0 || ::fstat(fd_, &held) != 0 ||
+        ::stat(path.c_str(), &named) != 0 || held.st_ino != named.st_ino) {
       ::close(fd_);
       throw Error(located(dir, 0, "another sweep is writing to this directory (.lock is held)"));
     }
+    path_ = path;
   }
-  ~DirLock() { ::close(fd_); }
+  // the lock file goes with the sweep: removed while still held
+  ~DirLock() {
+    ::unlink(path_.c_str());
+    ::close(fd_);
+  }
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
 
  private:
+  std::string path_;
   int fd_ = -1;
 };
 
@@ -245,7 +255,8 @@ void check_resumable(const std::string& dir, const std::string& hash) {
 
 void write_meta(const SweepContext& ctx, const std::string& dir) {
   const SweepMeta m{fs::absolute(ctx.experiment.source).string(),
-                    fs::absolute(ctx.experiment.scenario).string(), ctx.hash, AMOSCLIMB_VERSION};
+                    fs::absolute(ctx.experiment.scenario).string(), ctx.hash, AMOSCLIMB_VERSION,
+                    ctx.experiment.command_line};
   write_atomically(dir + "/sweep.json", sweep_meta_to_json(m));
 }
 

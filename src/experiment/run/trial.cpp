@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "amosclimb/control/controller.hpp"
+#include "amosclimb/core/time_text.hpp"
 #include "amosclimb/sensors/sensor_suite.hpp"
 #include "amosclimb/world/world.hpp"
 #include "experiment/observe/observer.hpp"
@@ -148,8 +149,8 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   TrialResult r = obs.finish(world);
   if (out_of_wall_time) {
     r.outcome = Outcome::kTimeout;
-    r.message = "wall-clock guard: stopped after " + std::to_string(hooks.max_wall_s) +
-                " s of wall time at " + std::to_string(world.time()) + " s simulated";
+    r.message = "wall-clock guard: stopped after " + seconds_text(hooks.max_wall_s) +
+                " s of wall time at " + seconds_text(r.sim_time_s) + " s simulated";
   }
   r.seed = seed;
   r.steps = step;

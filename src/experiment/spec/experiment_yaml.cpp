@@ -83,13 +83,21 @@ std::vector<std::string> read_values(const StrictMap& m, const YAML::Node& n,
   return values;
 }
 
+// a file named by `key`: refused at that line, with the path as resolved, unless it can be read
+void check_readable(const StrictMap& m, const std::string& key, const std::string& path) {
+  const std::string shown = std::filesystem::absolute(path).lexically_normal().string();
+  if (!std::filesystem::exists(path)) m.fail(key, "'" + shown + "' does not exist");
+  if (std::filesystem::is_directory(path)) m.fail(key, "'" + shown + "' is a directory");
+  if (!std::ifstream(path)) m.fail(key, "'" + shown + "' cannot be opened");
+}
+
 // a variant's own scenario file, relative to the experiment's; "" when it has none
 std::string variant_scenario(StrictMap& v) {
   const std::string given = v.text("scenario", "");
   if (given.empty()) return "";
   const auto base = std::filesystem::path(v.file()).parent_path();
   const std::string path = (base / given).lexically_normal().string();
-  if (!std::filesystem::exists(path)) v.fail("scenario", "'" + path + "' does not exist");
+  check_readable(v, "scenario", path);
   return path;
 }
 
@@ -301,6 +309,42 @@ Values read_values_map(const StrictMap& m, const std::string& key) {
   return values;
 }
 
+// --heights and --trials from the command line, checked like the file's keys
+void apply_heights_and_trials(Experiment& e, const CommandLineArgs& args) {
+  if (args.trials != 0) {
+    if (args.trials < 1 || args.trials > 100000)
+      throw Error("--trials " + std::to_string(args.trials) + ": error: must be 1..100000");
+    e.trials = args.trials;
+  }
+  if (args.heights.empty()) return;
+  Factor f;
+  f.key = kHeightKey;
+  for (double h : args.heights) f.values.push_back(number_text(h));
+  const auto it = std::find_if(e.factors.begin(), e.factors.end(),
+                               [](const Factor& x) { return x.key == kHeightKey; });
+  if (it != e.factors.end()) {
+    *it = f;
+  } else {
+    e.factors.insert(e.factors.begin(), f);
+  }
+}
+
+// --set on top of the file's `set`, refused for a key the experiment varies
+void check_command_line_sets(const Experiment& e, const CommandLineArgs& args,
+                             const std::string& scenario_text) {
+  if (args.sets.empty()) return;
+  for (const auto& s : args.sets) {
+    const std::string key = s.substr(0, s.find('='));
+    for (const auto& f : e.factors) {
+      if (f.key == key)
+        throw Error("--set " + s + ": error: the experiment varies '" + key +
+                    "'; change its values in the file" +
+                    (key == kHeightKey ? " or with --heights" : ""));
+    }
+  }
+  parse_scenario(scenario_text, e.scenario, e.overrides);
+}
+
 void check_cells(const Experiment& e, const StrictMap& top) {
   double cells = 1;
   for (const auto& f : e.factors) cells *= f.values.size();
@@ -314,7 +358,7 @@ void check_cells(const Experiment& e, const StrictMap& top) {
 
 }  // namespace
 
-Experiment load_experiment(const std::string& path) {
+Experiment load_experiment(const std::string& path, const CommandLineArgs& args) {
   if (!std::filesystem::exists(path))
     throw Error(located(path, 0, "cannot open the experiment file"));
   const YAML::Node root = load_yaml_file(path);
@@ -326,8 +370,7 @@ Experiment load_experiment(const std::string& path) {
   if (scenario.empty()) top.fail("scenario", "is required");
   const auto base = std::filesystem::path(path).parent_path();
   e.scenario = (base / scenario).lexically_normal().string();
-  if (!std::filesystem::exists(e.scenario))
-    top.fail("scenario", "'" + e.scenario + "' does not exist");
+  check_readable(top, "scenario", e.scenario);
   e.trials = top.integer("trials", e.trials);
   if (e.trials < 1 || e.trials > 100000) top.fail("trials", "must be 1..100000");
   e.seed = top.uint64("seed", e.seed);
@@ -337,15 +380,21 @@ Experiment load_experiment(const std::string& path) {
   }
   ScenarioProbe probe{e, read_text_file(e.scenario, "scenario")};
   probe.check({}, top, top.has("set") ? top.raw("set") : root, "'set'");
+  const size_t file_sets = e.overrides.size();
+  e.overrides.insert(e.overrides.end(), args.sets.begin(), args.sets.end());
   if (top.has("heights")) e.factors.push_back(read_heights(top));
   for (auto& f : read_vary(top, probe)) {
     if (f.key == kHeightKey && top.has("heights"))
       top.fail("vary", "varies the height that 'heights' already lists");
     e.factors.push_back(f);
   }
+  apply_heights_and_trials(e, args);
+  check_command_line_sets(e, args, probe.text);
   std::vector<std::string> fixed;
   e.randomize = read_randomization(top, probe, fixed);
-  e.overrides.insert(e.overrides.end(), fixed.begin(), fixed.end());
+  // the command line's sets come last, so they win
+  e.overrides.insert(e.overrides.begin() + static_cast<long>(file_sets), fixed.begin(),
+                     fixed.end());
   for (const auto& k : e.randomize.keys) {
     for (const auto& f : e.factors) {
       if (f.key == k.key) top.fail("randomize", "randomises '" + k.key + "', which vary varies");
@@ -353,6 +402,7 @@ Experiment load_experiment(const std::string& path) {
   }
   if (top.has("reference")) {
     const auto ref = (base / top.text("reference", "")).lexically_normal().string();
+    check_readable(top, "reference", ref);
     e.reference = load_reference(ref);
   }
   e.reference_cells = read_values_map(top, "reference_cells");
@@ -362,7 +412,40 @@ Experiment load_experiment(const std::string& path) {
   YAML::Emitter out;
   out << root;
   e.canonical = out.c_str();
+  e.command_line = args;
+  if (!args.empty()) e.canonical += "\n# command line:" + args.text() + "\n";
   return e;
+}
+
+std::string CommandLineArgs::text() const {
+  std::string t;
+  if (trials != 0) t += " --trials " + std::to_string(trials);
+  for (size_t i = 0; i < heights.size(); ++i) t += (i ? "," : " --heights ") + number_text(heights[i]);
+  for (const auto& s : sets) t += " --set " + s;
+  return t;
+}
+
+std::vector<double> parse_heights(const std::string& text) {
+  const auto bad = [&](const std::string& why) {
+    throw Error("--heights " + text + ": error: " + why);
+  };
+  std::vector<double> heights;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    char* end = nullptr;
+    const double h = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0') bad("'" + item + "' is not a number of metres");
+    if (!(h > 0) || h > 1.0) bad("must be positive heights in metres (at most 1 m)");
+    for (double other : heights) {
+      if (std::lround(h * 1000) == std::lround(other * 1000))
+        bad("must differ by at least 1 mm (trials are named by millimetre)");
+    }
+    heights.push_back(h);
+  }
+  if (heights.empty() || text.back() == ',') bad("expected heights in metres, e.g. 0.09,0.11");
+  if (heights.size() > kMaxValues) bad("lists more than 10000 heights");
+  return heights;
 }
 
 Reference load_reference(const std::string& path) {

@@ -22,19 +22,21 @@ namespace amosclimb {
 
 namespace {
 
+// optimal string alignment: insertions, deletions, substitutions and swaps of neighbours
+// ("trail" is 1 from "trial", 2 from "trials")
 size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-      diagonal = up;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1,
+                          d[i - 1][j - 1] + (a[i - 1] != b[j - 1])});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 // the --set argument that sets `path` or something below it ("" when none)
@@ -89,7 +91,9 @@ std::string StrictMap::suggestion(const std::string& unknown) const {
   std::string best;
   size_t best_distance = std::max<size_t>(2, unknown.size() / 3) + 1;
   for (const auto& k : known_) {
-    const size_t d = edit_distance(unknown, k);
+    // a known key that the unknown one begins ("yaw" for "yaw_deg") counts as one edit
+    const bool prefix = unknown.size() >= 3 && k.rfind(unknown, 0) == 0;
+    const size_t d = prefix ? 1 : edit_distance(unknown, k);
     if (d < best_distance) {
       best = k;
       best_distance = d;

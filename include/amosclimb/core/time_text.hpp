@@ -1,0 +1,13 @@
+#pragma once
+// simulated times as the physics step makes them: t = n dt, without the float noise of summing
+// dt n times (67.32, not 67.31999999999753).
+#include <string>
+
+namespace amosclimb {
+
+// t rounded to a whole number of steps dt [s], written back with dt's decimals
+double round_to_step(double t, double dt);
+// a time [s] as its shortest text: "30", "67.32", "0.5"
+std::string seconds_text(double t);
+
+}  // namespace amosclimb
