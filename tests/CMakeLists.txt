@@ -76,3 +76,14 @@ foreach(target urdf scenario set experiment record baseline)
   endif()
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
 endforeach()
+
+# the docs: the generated reference is current, the changelog names this version, no log
+# wording, one page per study (tests/docs/docs_test.sh); the quickstart's commands all run
+add_test(NAME docs_current
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/docs_test.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:amosclimb>)
+set_tests_properties(docs_current PROPERTIES TIMEOUT 120 LABELS docs)
+add_test(NAME docs_quickstart
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/quickstart_test.sh ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:amosclimb>)
+set_tests_properties(docs_quickstart PROPERTIES TIMEOUT 300 LABELS docs)
