@@ -128,6 +128,20 @@ TEST(CliRun, OdeInternalFailureEndsWithOneLineNotAnAbort) {
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 
+// the console names the cell (step height, the command line's settings), times as steps
+TEST(CliRun, TheLineNamesTheCellNotTheScenarioFile) {
+  const std::string s = test::source_path("scenarios/step_13cm.yaml");
+  const auto r = run_cli("run " + s + " --height 0.14 --set duration=0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("h0.140: timeout after 0.1 s (seed 1)", 0), 0u) << r.out;
+  const auto off = run_cli("run " + s + " --set duration=0.1 --set controller.bjc.enabled=false");
+  EXPECT_EQ(off.out.rfind("h0.130 controller.bjc.enabled=false: timeout after 0.1 s", 0), 0u)
+      << off.out;
+  const auto stand = run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                             " --set duration=0.05");
+  EXPECT_EQ(stand.out.rfind("stand: completed after 0.05 s", 0), 0u) << stand.out;
+}
+
 TEST(CliRun, HeightMustBePositive) {
   const auto r = run_cli("run " + test::source_path("scenarios/step_13cm.yaml") + " --height -0.1");
   EXPECT_EQ(r.exit_code, 2);
