@@ -43,7 +43,8 @@ bool starts_with_any(const std::string& key, std::initializer_list<const char*> 
 
 // what a sweep ran: the experiment's keys, each varied key's values and the effective scenario
 Values describe_run(const std::string& dir) {
-  if (!fs::exists(dir + "/sweep.json")) return {};
+  if (!fs::exists(dir + "/sweep.json"))
+    throw Error(dir + " is not a sweep directory (no sweep.json); give sweep directories");
   const SweepMeta meta = read_sweep_meta(dir);
   const Experiment e = load_experiment(meta.experiment, meta.command_line);
   Values d;
