@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # runs one libfuzzer target for a while on a corpus seeded from the repository's own files.
-# usage: scripts/fuzz.sh TARGET SECONDS   (TARGET: urdf scenario set experiment record baseline)
+# usage: scripts/fuzz.sh TARGET SECONDS   (TARGET: urdf scenario set experiment record baseline
+#        trial_ode trial_mujoco summary resume)
 # crashes land in out/fuzz/TARGET/crashes/; commit each as a regression test input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,6 +27,9 @@ case $target in
     done ;;
   record) cp tests/fuzz/corpus/record/* "$corpus/" ;;
   baseline) cp experiments/baselines/*.yaml "$corpus/" ;;
+  trial_ode | trial_mujoco) cp scenarios/*.yaml "$corpus/" ;;
+  summary) cp tests/data/summary_*.json experiments/results/*_summary.json "$corpus/" ;;
+  resume) cp tests/fuzz/corpus/resume/* "$corpus/" ;;
   *) echo "fuzz.sh: unknown target '$target'" >&2; exit 2 ;;
 esac
 # tests/fuzz/regressions/TARGET/ holds inputs that once crashed: they must pass first

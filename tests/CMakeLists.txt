@@ -60,7 +60,7 @@ amosclimb_warnings(bench_render)
 
 # the fuzz targets replayed without libfuzzer on their seeds and on every input that once
 # crashed (tests/fuzz/regressions/TARGET/); the fuzzing itself is scripts/fuzz.sh
-foreach(target urdf scenario set experiment record baseline)
+foreach(target urdf scenario set experiment record baseline trial_ode trial_mujoco summary resume)
   set(fuzz_dir ${CMAKE_SOURCE_DIR}/tests/fuzz)
   add_executable(fuzz_replay_${target} ${fuzz_dir}/fuzz_${target}.cpp ${fuzz_dir}/replay_main.cpp)
   target_link_libraries(fuzz_replay_${target} PRIVATE amosclimb_core)
@@ -73,6 +73,10 @@ foreach(target urdf scenario set experiment record baseline)
   endif()
   if(IS_DIRECTORY ${fuzz_dir}/corpus/${target})
     list(APPEND inputs ${fuzz_dir}/corpus/${target})
+  endif()
+  # the trial targets start from the shipped scenarios
+  if(target MATCHES "^trial_")
+    list(APPEND inputs ${CMAKE_SOURCE_DIR}/scenarios)
   endif()
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
 endforeach()

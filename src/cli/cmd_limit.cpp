@@ -105,6 +105,7 @@ int limit(const LimitArgs& a) {
   }
   SweepOptions o;
   o.out_dir = a.out.empty() ? "out/" + e.name : a.out;
+  o.out_given = !a.out.empty();
   o.jobs = a.jobs;
   o.progress = !a.quiet;
   const Scenario s = load_scenario(e.scenario, e.overrides);

@@ -1,5 +1,7 @@
 // amosclimb render SCENARIO.yaml --out DIR | --video F.mp4: one trial rendered off-screen to
 // numbered png frames and/or piped into ffmpeg as raw frames.
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,8 +11,10 @@
 #include <memory>
 #include <optional>
 #include <regex>
+#include <sstream>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
 #include "amosclimb/render/frame_sink.hpp"
@@ -83,8 +87,23 @@ void remove_old_frames(const std::string& dir) {
   }
 }
 
+// ffmpeg on the path (looked up, no shell)
 bool have_ffmpeg() {
-  return std::system("command -v ffmpeg >/dev/null 2>&1") == 0;
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    if (!d.empty() && ::access((d + "/ffmpeg").c_str(), X_OK) == 0) return true;
+  }
+  return false;
+}
+
+// a video path ffmpeg would read as an option or a protocol is refused
+void check_video_path(const std::string& path) {
+  if (path.empty()) return;
+  if (path[0] == '-') fail("--video", "must not start with '-' (ffmpeg reads it as an option)");
+  if (has_protocol_prefix(path))
+    fail("--video", "must be a file path, not a protocol like 'pipe:' or 'file:' (got '" + path +
+                        "'; write ./" + path + " for a file of that name)");
 }
 
 // the split of a frame's wall time; physics is the trial's time outside the frame hook (the
@@ -124,6 +143,7 @@ int run(const RenderOptions& o) {
   camera.kind = parse_camera(o.camera);
   if (!(o.fov_deg > 5 && o.fov_deg < 170)) fail("--fov", "must be in (5, 170) degrees");
   camera.fov_deg = o.fov_deg;
+  check_video_path(o.video);
   if (!o.video.empty() && !have_ffmpeg())
     throw Error("--video: error: ffmpeg is not installed (apt-get install ffmpeg)");
 
@@ -142,6 +162,10 @@ int run(const RenderOptions& o) {
   if (o.height) sets.push_back("world.step_obstacle.height=" + exact(*o.height));
   if (o.duration) sets.push_back("duration=" + exact(*o.duration));
   const Scenario scenario = load_scenario(scenario_path, sets);
+  // a render of no frame is an error, not an empty success
+  if (scenario.duration * o.fps < 1)
+    fail("--fps", "gives no frame: " + exact(o.fps) + " frames/s over " + exact(scenario.duration) +
+                      " s is less than one frame");
   const RobotModel model = load_urdf(scenario.robot.urdf);
 
   if (!o.out.empty()) {

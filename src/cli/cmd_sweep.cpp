@@ -2,7 +2,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <set>
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/stats.hpp"
@@ -27,25 +26,6 @@ struct SweepArgs {
   bool count = false;
   double max_wall = 900.0;
 };
-
-// a merge of shards must hold every trial of the experiment
-void check_complete(const std::vector<std::string>& dirs, const Experiment& e) {
-  const auto expected = expand_trials(e);
-  std::set<std::string> present;
-  for (const auto& r : read_records(dirs)) present.insert(r.id);
-  std::string missing;
-  int count = 0;
-  for (const auto& spec : expected) {
-    if (present.count(spec.id())) continue;
-    if (++count <= 5) missing += (missing.empty() ? "" : ", ") + spec.id();
-  }
-  if (count > 0) {
-    throw Error(located(dirs.front(), 0,
-                        "merge: " + std::to_string(count) + " of " +
-                            std::to_string(expected.size()) + " trials are missing (" + missing +
-                            (count > 5 ? ", ..." : "") + ")"));
-  }
-}
 
 std::string id_list(const std::vector<std::string>& ids) {
   std::string t;
@@ -76,6 +56,7 @@ int sweep(SweepArgs a) {
   SweepOptions o;
   o.out_dir = a.out.empty() ? "out/" + e.name : a.out;
   refuse_finished(o.out_dir, a, e);
+  o.out_given = !a.out.empty();
   o.jobs = a.jobs;
   o.resume = a.resume;
   o.progress = !a.quiet;
@@ -94,7 +75,16 @@ int sweep(SweepArgs a) {
               << id_list(report.missing) << "; rerun them with --resume\n";
     return 1;
   }
-  finish_summary({o.out_dir}, o.out_dir, e, a.quiet);
+  // the summary only when every planned trial of this shard has its record
+  const auto planned = shard_of(expand_trials(e), o.shard);
+  finish_summary({o.out_dir}, o.out_dir, e, a.quiet, false, &planned, report.hash);
+  if (!report.watchdog.empty()) {
+    std::cerr << "sweep: error: " << report.watchdog.size()
+              << " trials were ended by the watchdog (stopped or wedged workers, recorded as "
+                 "timeout): "
+              << id_list(report.watchdog) << "; --resume reruns them\n";
+    return 1;
+  }
   if (!report.errors.empty()) {
     std::cerr << "sweep: error: " << report.errors.size()
               << " trials could not run (outcome 'error', see their records): "
@@ -104,20 +94,8 @@ int sweep(SweepArgs a) {
   return 0;
 }
 
-// a summary whose counts contradict themselves is not checked
-void check_consistent(const SweepSummary& s, const std::string& path) {
-  if (s.cells.empty()) throw Error(located(path, 0, "holds no cells"));
-  for (const auto& c : s.cells) {
-    int sum = 0;
-    for (const auto& kv : c.outcomes) sum += kv.second;
-    if (c.trials < 1 || c.successes < 0 || c.successes > c.trials || sum != c.trials)
-      throw Error(located(path, 0, "cell " + cell_text(c.values) + " has inconsistent counts"));
-  }
-}
-
 int check(const std::string& summary_path, const std::string& baseline_path) {
   const SweepSummary s = read_summary(summary_path);
-  check_consistent(s, summary_path);
   const Baseline b = load_baseline(baseline_path);
   for (const auto& base : b.cells) {
     if (!find_cell(s, base.values)) {
@@ -189,11 +167,13 @@ Action add_merge_command(CLI::App& app) {
                                 dirs->front() + " has " + meta.config_hash + ")"));
     }
     const Experiment e = load_experiment(meta.experiment, meta.command_line);
-    check_complete(*dirs, e);
+    // a merge of shards must hold every trial of the experiment, each record checked
+    const auto planned = expand_trials(e);
+    planned_records(*dirs, planned, meta.config_hash);
     std::error_code ec;
     std::filesystem::create_directories(*out, ec);
     if (ec) throw Error(located(*out, 0, "cannot make the output directory"));
-    finish_summary(*dirs, *out, e);
+    finish_summary(*dirs, *out, e, false, false, &planned, meta.config_hash);
     return 0;
   };
 }

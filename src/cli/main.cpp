@@ -1,4 +1,9 @@
 // amosclimb: the command line. setup errors print one line and exit 2.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <vector>
 
@@ -18,9 +23,23 @@ std::string subcommand_list(CLI::App& app) {
   return list + "run 'amosclimb COMMAND --help' for a command's options\n";
 }
 
+// a command's output that never reached its file (/dev/full, a closed pipe) fails the command
+int flushed(int code) {
+  std::cout.flush();
+  errno = 0;
+  if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout.good()) return code;
+  const int error = errno;
+  std::cerr << "amosclimb: error: cannot write the standard output ("
+            << (error ? std::strerror(error) : "write failed") << ")\n";
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  // into a file or pipe the output is written at the end, so a failed write is seen with its errno
+  static char out_buffer[1 << 20];
+  if (!::isatty(STDOUT_FILENO)) std::setvbuf(stdout, out_buffer, _IOFBF, sizeof out_buffer);
   CLI::App app{"amosclimb: AMOS II reactive climbing simulator", "amosclimb"};
   const bool mujoco = amosclimb::engine_available(amosclimb::Engine::kMujoco);
   app.set_version_flag("--version", std::string("amosclimb ") + AMOSCLIMB_VERSION +
@@ -56,7 +75,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (auto& [sub, action] : actions) {
-      if (sub->parsed()) return action();
+      if (sub->parsed()) return flushed(action());
     }
   } catch (const amosclimb::Error& e) {
     std::cerr << e.what() << "\n";
@@ -66,5 +85,5 @@ int main(int argc, char** argv) {
     return 2;
   }
   std::cout << subcommand_list(app);
-  return 0;
+  return flushed(0);
 }

@@ -1,12 +1,14 @@
 #include "results_io.hpp"
 
+#include <fcntl.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -17,21 +19,56 @@
 namespace amosclimb::cli {
 namespace {
 
-std::string quoted(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
+// the last lines of a text, indented (a python traceback ends with what went wrong)
+std::string last_lines(const std::string& text, size_t max_lines) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  std::string out;
+  for (size_t i = lines.size() > max_lines ? lines.size() - max_lines : 0; i < lines.size(); ++i)
+    out += "  " + lines[i] + "\n";
+  return out;
 }
 
-std::string first_lines(const std::string& path, int max_lines) {
-  std::ifstream in(path);
-  std::string line, text;
-  std::vector<std::string> lines;
-  while (std::getline(in, line)) lines.push_back(line);
-  // the last lines of a python traceback say what went wrong
-  const size_t from = lines.size() > static_cast<size_t>(max_lines) ? lines.size() - max_lines : 0;
-  for (size_t i = from; i < lines.size(); ++i) text += "  " + lines[i] + "\n";
-  return text;
+// runs argv with no shell: stdout to /dev/null, stderr captured (its first 64 KiB); the exit
+// status, or -1 when it could not start
+int run_captured(const std::vector<std::string>& argv, std::string& err) {
+  int pipe_fd[2];
+  if (::pipe2(pipe_fd, O_CLOEXEC) != 0) return -1;
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null < 0 || ::dup2(null, STDOUT_FILENO) < 0 || ::dup2(pipe_fd[1], STDERR_FILENO) < 0)
+      _exit(127);
+    ::execv(args[0], args.data());
+    _exit(127);
+  }
+  ::close(pipe_fd[1]);
+  char buf[4096];
+  for (ssize_t n; (n = ::read(pipe_fd[0], buf, sizeof buf)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    if (err.size() < (64u << 10)) err.append(buf, static_cast<size_t>(n));
+  }
+  ::close(pipe_fd[0]);
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// the python that has debian's matplotlib, else the first python3 on the path
+std::string python_path() {
+  if (std::filesystem::exists("/usr/bin/python3")) return "/usr/bin/python3";
+  const char* path = std::getenv("PATH");
+  std::istringstream dirs(path ? path : "");
+  for (std::string d; std::getline(dirs, d, ':');) {
+    if (!d.empty() && ::access((d + "/python3").c_str(), X_OK) == 0) return d + "/python3";
+  }
+  return "";
 }
 
 }  // namespace
@@ -43,26 +80,26 @@ void run_plot(const std::string& script, const std::vector<std::string>& args,
     if (!quiet) std::cerr << "note: no plot (" << path << " is not installed)\n";
     return;
   }
-  // debian's python3-matplotlib belongs to /usr/bin/python3, which may not be first on the path
-  const std::string python =
-      std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string err = std::filesystem::temp_directory_path() /
-                          ("amosclimb_plot_" + std::to_string(::getpid()) + ".err");
-  std::string cmd = python + " " + quoted(path);
-  for (const auto& a : args) cmd += " " + quoted(a);
-  cmd += " >/dev/null 2>" + quoted(err);
-  const int status = std::system(cmd.c_str());
-  if (status != 0) {
-    std::cerr << "note: the plot script " << script << " failed:\n" << first_lines(err, 4);
+  const std::string python = python_path();
+  if (python.empty()) {
+    if (!quiet) std::cerr << "note: no plot (python3 is not on the path)\n";
+    return;
+  }
+  std::vector<std::string> argv{python, path};
+  argv.insert(argv.end(), args.begin(), args.end());
+  std::string err;
+  if (run_captured(argv, err) != 0) {
+    std::cerr << "note: the plot script " << script << " failed:\n" << last_lines(err, 4);
   } else if (!quiet) {
     std::cout << "plot: " << product << "\n";
   }
-  std::filesystem::remove(err);
 }
 
 SweepSummary finish_summary(const std::vector<std::string>& dirs, const std::string& out,
-                            const Experiment& e, bool quiet, bool by_height) {
-  const auto records = read_records(dirs);
+                            const Experiment& e, bool quiet, bool by_height,
+                            const std::vector<TrialSpec>* planned,
+                            const std::string& planned_hash) {
+  const auto records = planned ? planned_records(dirs, *planned, planned_hash) : read_records(dirs);
   if (records.empty()) throw Error(located(dirs.front(), 0, "holds no trial records"));
   const std::string hash = records.front().config_hash;
   for (const auto& r : records) {

@@ -22,8 +22,19 @@ namespace {
 
 constexpr size_t kMaxUrdfBytes = 4u << 20;  // a robot description, not a data file
 constexpr int kMaxXmlDepth = 32;            // element nesting; tinyxml recurses per level
-constexpr size_t kMaxLinks = 512;           // amos ii has 20
+constexpr size_t kMaxLinks = 64;            // amos ii has 20: a bound on the step's cost
 constexpr int kMaxRaySamples = 10000;       // rays per sensor scan
+
+// plausible ranges, si units: a number outside them is most often a unit mix-up
+constexpr double kMinLinkMass = 1e-4, kMaxLinkMass = 50.0;    // kg
+constexpr double kMinTotalMass = 0.1, kMaxTotalMass = 200.0;  // kg
+constexpr double kMinSize = 1e-4, kMaxSize = 5.0;             // m: radii, lengths, box sides
+constexpr double kMaxOffset = 10.0;                           // m: |xyz| of any origin
+constexpr double kMaxAngle = 12.566370614359172;              // rad: rpy, limits, scan angles
+constexpr double kMaxEffort = 1000.0;                         // n m
+constexpr double kMaxSpeed = 100.0;                           // rad/s
+constexpr double kMaxRate = 10000.0;                          // hz: sensor update_rate
+constexpr double kMaxRange = 100.0;                           // m: ray range
 
 struct Source {
   std::string file;
@@ -75,6 +86,16 @@ double positive(const Source& src, const TiXmlElement* e, const char* key) {
   return v;
 }
 
+// a value inside [lo, hi] of its unit; the message says what a unit mix-up would look like
+double in_range(const Source& src, const TiXmlElement* e, const std::string& what, double v,
+                double lo, double hi, const char* unit, const char* likely = "") {
+  if (v >= lo && v <= hi) return v;
+  std::ostringstream m;
+  m << what << " is " << v << " " << unit << ", outside the plausible " << lo << ".." << hi << " "
+    << unit << likely;
+  src.fail(e, m.str());
+}
+
 int attr_int(const Source& src, const TiXmlElement* e, const char* key, int lo, int hi) {
   const double v = attr_double(src, e, key);
   if (v != std::floor(v) || v < lo || v > hi) {
@@ -108,8 +129,13 @@ Quat urdf_rotation(const Vec3& rpy) {
 Pose origin_of(const Source& src, const TiXmlElement* parent) {
   const TiXmlElement* o = parent ? parent->FirstChildElement("origin") : nullptr;
   if (!o) return Pose{};
-  return Pose{attr_vec3(src, o, "xyz", Vec3::Zero()),
-              urdf_rotation(attr_vec3(src, o, "rpy", Vec3::Zero()))};
+  const Vec3 xyz = attr_vec3(src, o, "xyz", Vec3::Zero());
+  const Vec3 rpy = attr_vec3(src, o, "rpy", Vec3::Zero());
+  in_range(src, o, "<origin> offset |xyz|", xyz.norm(), 0.0, kMaxOffset, "m",
+           " (millimetres? urdf lengths are metres)");
+  in_range(src, o, "<origin> |rpy|", rpy.cwiseAbs().maxCoeff(), 0.0, kMaxAngle, "rad",
+           " (degrees? urdf angles are radians)");
+  return Pose{xyz, urdf_rotation(rpy)};
 }
 
 const TiXmlElement* child(const Source& src, const TiXmlElement* e, const char* tag,
@@ -126,6 +152,8 @@ void read_inertial(const Source& src, const TiXmlElement* e, Link& link) {
   const TiXmlElement* mass = child(src, inertial, "mass", owner);
   link.mass = attr_double(src, mass, "value");
   if (link.mass <= 0.0) src.fail(mass, owner + " has a non-positive mass");
+  in_range(src, mass, "the mass of " + owner, link.mass, kMinLinkMass, kMaxLinkMass, "kg",
+           link.mass > kMaxLinkMass ? " (grams? urdf masses are kilograms)" : "");
   const TiXmlElement* in = child(src, inertial, "inertia", owner);
   const double ixx = attr_double(src, in, "ixx"), ixy = attr_double(src, in, "ixy");
   const double ixz = attr_double(src, in, "ixz"), iyy = attr_double(src, in, "iyy");
@@ -135,10 +163,19 @@ void read_inertial(const Source& src, const TiXmlElement* e, Link& link) {
   const Vec3 ev = Eigen::SelfAdjointEigenSolver<Mat3>(i).eigenvalues();
   if (ev.minCoeff() <= 0.0 || ev(0) + ev(1) < ev(2) * (1 - 1e-9))
     src.fail(in, owner + " has an inertia that is not positive definite");
+  // no body of kMaxSize across has more than mass x size^2 about any axis
+  in_range(src, in, "the largest principal inertia of " + owner, ev(2), 0.0,
+           link.mass * kMaxSize * kMaxSize, "kg m^2", " (g mm^2 or kg mm^2? urdf is kg m^2)");
   const Pose frame = origin_of(src, inertial);
   link.com = frame.position;
   const Mat3 rot = frame.rotation.toRotationMatrix();
   link.inertia = rot * i * rot.transpose();
+}
+
+double length_in_range(const Source& src, const TiXmlElement* e, const std::string& what,
+                       double v) {
+  return in_range(src, e, what, v, kMinSize, kMaxSize, "m",
+                  v > kMaxSize ? " (millimetres? urdf lengths are metres)" : "");
 }
 
 Shape read_collision(const Source& src, const TiXmlElement* c, const std::string& link) {
@@ -150,14 +187,19 @@ Shape read_collision(const Source& src, const TiXmlElement* c, const std::string
     s.type = ShapeType::kBox;
     s.size = attr_vec3(src, b, "size", Vec3(NAN, NAN, NAN));
     if (!(s.size.minCoeff() > 0)) src.fail(b, "collision '" + s.name + "' needs a positive size");
+    for (int k = 0; k < 3; ++k)
+      length_in_range(src, b, "collision '" + s.name + "' box side", s.size(k));
   } else if (const TiXmlElement* cy = g->FirstChildElement("cylinder")) {
     // cylinders are simulated as capsules of the same radius and straight length
     s.type = ShapeType::kCapsule;
-    s.radius = positive(src, cy, "radius");
-    s.length = positive(src, cy, "length");
+    s.radius =
+        length_in_range(src, cy, "collision '" + s.name + "' radius", positive(src, cy, "radius"));
+    s.length =
+        length_in_range(src, cy, "collision '" + s.name + "' length", positive(src, cy, "length"));
   } else if (const TiXmlElement* sp = g->FirstChildElement("sphere")) {
     s.type = ShapeType::kSphere;
-    s.radius = positive(src, sp, "radius");
+    s.radius =
+        length_in_range(src, sp, "collision '" + s.name + "' radius", positive(src, sp, "radius"));
   } else {
     src.fail(g, "collision '" + s.name + "' needs a box, cylinder or sphere (meshes unsupported)");
   }
@@ -216,6 +258,9 @@ JointElement read_joint(const Source& src, const TiXmlElement* e) {
   }
   j.joint.lower = attr_double(src, limit, "lower");
   j.joint.upper = attr_double(src, limit, "upper");
+  for (const double v : {j.joint.lower, j.joint.upper})
+    in_range(src, limit, "a limit of " + owner, v, -kMaxAngle, kMaxAngle, "rad",
+             " (degrees? urdf angles are radians)");
   if (j.joint.lower >= j.joint.upper) src.fail(limit, owner + " has lower >= upper");
   // the servo's stall torque and no-load speed: its torque-speed line needs both positive
   j.joint.effort = attr_double(src, limit, "effort");
@@ -226,6 +271,10 @@ JointElement read_joint(const Source& src, const TiXmlElement* e) {
   if (j.joint.velocity <= 0)
     src.fail(limit, owner + " needs a positive velocity (no-load speed), got " +
                         limit->Attribute("velocity"));
+  in_range(src, limit, "the effort of " + owner, j.joint.effort, 0.0, kMaxEffort, "N m",
+           " (N mm or kg cm? urdf efforts are N m)");
+  in_range(src, limit, "the velocity of " + owner, j.joint.velocity, 0.0, kMaxSpeed, "rad/s",
+           " (deg/s or rpm? urdf speeds are rad/s)");
   return j;
 }
 
@@ -294,10 +343,15 @@ void read_ray(const Source& src, const TiXmlElement* e, Sensor& s) {
   s.vertical_max = attr_double(src, v, "max_angle");
   if (s.horizontal_samples * s.vertical_samples > kMaxRaySamples)
     src.fail(scan, owner + " has more than " + std::to_string(kMaxRaySamples) + " rays");
+  for (const double a : {s.horizontal_min, s.horizontal_max, s.vertical_min, s.vertical_max})
+    in_range(src, scan, "a scan angle of " + owner, a, -kMaxAngle, kMaxAngle, "rad",
+             " (degrees? urdf angles are radians)");
   s.range_min = attr_double(src, range, "min");
   s.range_max = attr_double(src, range, "max");
   if (s.range_min < 0 || s.range_max <= s.range_min)
     src.fail(range, owner + " needs 0 <= min < max");
+  in_range(src, range, "the range max of " + owner, s.range_max, 0.0, kMaxRange, "m",
+           " (millimetres? urdf lengths are metres)");
 }
 
 // a contact sensor senses one collision shape of its link: a sphere, the foot
@@ -305,7 +359,8 @@ void read_contact(const Source& src, const TiXmlElement* e, const RobotModel& mo
   const TiXmlElement* c = child(src, e, "contact", "sensor '" + s.name + "'");
   if (!c->Attribute("collision")) src.fail(c, "sensor '" + s.name + "' needs collision=...");
   s.collision = c->Attribute("collision");
-  s.threshold_n = attr_double(src, c, "threshold");
+  s.threshold_n = in_range(src, c, "sensor '" + s.name + "' threshold",
+                           attr_double(src, c, "threshold"), 0.0, 1000.0, "N");
   for (const Shape& shape : model.links[s.link].shapes) {
     if (shape.name == s.collision && is_foot(shape)) return;
   }
@@ -325,6 +380,11 @@ Sensor read_sensor(const Source& src, const TiXmlElement* e, const RobotModel& m
   const Vec3 rpy = o ? attr_vec3(src, o, "rpy", Vec3::Zero()) : Vec3::Zero();
   s.origin = Pose{o ? attr_vec3(src, o, "xyz", Vec3::Zero()) : Vec3::Zero(),
                   quat_from_rpy(rpy.x(), rpy.y(), rpy.z())};
+  if (e->Attribute("update_rate")) {
+    const double rate = attr_double(src, e, "update_rate");
+    if (!(rate > 0)) src.fail(e, "sensor '" + s.name + "' needs a positive update_rate");
+    in_range(src, e, "sensor '" + s.name + "' update_rate", rate, 0.0, kMaxRate, "Hz");
+  }
   const char* type = e->Attribute("type");
   const std::string t = type ? type : "";
   if (t == "contact") {
@@ -361,6 +421,59 @@ void check_xml_text(const std::string& xml, const std::string& file) {
   }
 }
 
+// attributes that hold numbers, wherever they appear (<visual>, <material>, <sensor> included)
+const std::set<std::string> kNumberAttributes{
+    "value",  "ixx",      "ixy",       "ixz",         "iyy",        "iyz",       "izz",
+    "xyz",    "rpy",      "size",      "radius",      "length",     "rgba",      "scale",
+    "effort", "velocity", "lower",     "upper",       "samples",    "min_angle", "max_angle",
+    "min",    "max",      "threshold", "update_rate", "resolution", "damping",   "friction"};
+
+// every number in the file is read once: a visual's 'nan' or '0x10' is as wrong as a mass's
+void check_all_numbers(const Source& src, const TiXmlElement* e) {
+  for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+    if (!kNumberAttributes.count(a->Name())) continue;
+    std::istringstream in(a->Value());
+    int count = 0;
+    for (std::string part; in >> part; ++count) number(src, e, a->Name(), part);
+    if (count == 0) number(src, e, a->Name(), "");
+  }
+  for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+    check_all_numbers(src, c);
+}
+
+// the visual shapes: the same ranges as collisions
+void check_visuals(const Source& src, const TiXmlElement* robot) {
+  for (auto* l = robot->FirstChildElement("link"); l; l = l->NextSiblingElement("link")) {
+    for (auto* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) {
+      origin_of(src, v);
+      const TiXmlElement* g = v->FirstChildElement("geometry");
+      const std::string what = "link '" + element_name(l) + "' visual";
+      for (const TiXmlElement* shape = g ? g->FirstChildElement() : nullptr; shape;
+           shape = shape->NextSiblingElement()) {
+        for (const char* key : {"radius", "length"}) {
+          if (shape->Attribute(key))
+            length_in_range(src, shape, what + " " + key, attr_double(src, shape, key));
+        }
+        if (shape->Attribute("size")) {
+          const Vec3 size = attr_vec3(src, shape, "size", Vec3::Zero());
+          for (int k = 0; k < 3; ++k) length_in_range(src, shape, what + " box side", size(k));
+        }
+      }
+    }
+  }
+}
+
+void check_total_mass(const Source& src, const TiXmlElement* robot, const RobotModel& model) {
+  double total = 0.0;
+  for (const Link& l : model.links) total += l.mass;
+  if (total >= kMinTotalMass && total <= kMaxTotalMass) return;
+  std::ostringstream m;
+  m << "the robot's total mass is " << total << " kg, outside the plausible " << kMinTotalMass
+    << ".." << kMaxTotalMass << " kg"
+    << (total > kMaxTotalMass ? " (grams? urdf masses are kilograms)" : "");
+  src.fail(robot, m.str());
+}
+
 void check_with_urdfdom(const std::string& xml, const std::string& file) {
   console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
   if (!urdf::parseURDF(xml))
@@ -381,6 +494,8 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   const TiXmlElement* robot = doc.RootElement();
   if (!robot || std::string(robot->Value()) != "robot")
     src.fail(robot, "the root element is not <robot>");
+  check_all_numbers(src, robot);
+  check_visuals(src, robot);
   std::vector<Link> links;
   std::vector<const TiXmlElement*> link_elements;
   std::set<std::string> names;
@@ -403,6 +518,7 @@ RobotModel parse_urdf(const std::string& xml, const std::string& source_name) {
   model.name = robot->Attribute("name") ? robot->Attribute("name") : "";
   model.source = source_name;
   build_tree(src, std::move(links), std::move(joints), link_elements, model);
+  check_total_mass(src, robot, model);
   check_with_urdfdom(xml, source_name);
   for (auto* e = robot->FirstChildElement("sensor"); e; e = e->NextSiblingElement("sensor"))
     model.sensors.push_back(read_sensor(src, e, model));

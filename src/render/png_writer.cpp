@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/results.hpp"
 
 namespace amosclimb {
 namespace {
@@ -140,19 +141,8 @@ void check_image(const Image& image, const std::string& path) {
 void write_png(const Image& image, const std::string& path) {
   check_image(image, path);
   const std::vector<std::uint8_t> bytes = png_bytes(image);
-  const std::string tmp = path + ".tmp";
-  File f(std::fopen(tmp.c_str(), "wb"));
-  if (!f) throw Error(tmp + ": error: cannot write: " + std::strerror(errno));
-  const bool written = std::fwrite(bytes.data(), 1, bytes.size(), f.get()) == bytes.size();
-  const bool closed = std::fclose(f.release()) == 0;
-  if (!written || !closed) {
-    std::remove(tmp.c_str());
-    throw Error(tmp + ": error: png write failed: " + std::strerror(errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw Error(path + ": error: cannot rename from " + tmp + ": " + std::strerror(errno));
-  }
+  // through a fresh temporary beside it (never a planted link), then renamed
+  write_atomically(path, std::string(bytes.begin(), bytes.end()));
 }
 
 Image read_png(const std::string& path) {

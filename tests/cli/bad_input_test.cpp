@@ -33,8 +33,11 @@ TEST_P(BadInputTest, ExitsTwoWithOneNamedLineAndWritesNothing) {
   const BadInput& c = GetParam();
   const std::string dir = test::temp_dir(std::string("bad_") + c.name);
   const std::string source = AMOSCLIMB_SOURCE_DIR;
+  // "{C1001}": a list of 1001 numbers
+  std::string many;
+  for (int i = 0; i < 1001; ++i) many += (i ? "," : "") + std::to_string(i % 21);
   const auto expand = [&](const std::string& t) {
-    return replaced(replaced(t, "{D}", dir), "{S}", source);
+    return replaced(replaced(replaced(t, "{D}", dir), "{S}", source), "{C1001}", many);
   };
   std::string file = c.file;
   // a scenario case gets the robot appended (line numbers stay), unless it is about the robot
@@ -91,7 +94,38 @@ const BadInput kCases[] = {
     {"substep_too_long", "world: {engine: mujoco, mujoco_substep: 0.05}\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:41: error: 'world.mujoco_substep' must be 0.0001..0.02 s"},
     {"scenario_endless", "duration: 1\n", "run /dev/zero",
-     "/dev/zero: error: is larger than 1 MiB (not a scenario or experiment)"},
+     "/dev/zero: error: cannot read the scenario file: it is a character device, not a regular "
+     "file"},
+    // readers refuse what is not a regular file before opening it (a fifo blocked for ever)
+    {"scenario_fifo", "", "run {D}/fifo",
+     "{D}/fifo: error: cannot read the scenario file: it is a FIFO, not a regular file"},
+    {"urdf_fifo", "", "run {S}/scenarios/stand.yaml --set robot.urdf={D}/fifo",
+     "{D}/fifo: error: cannot read the URDF file: it is a FIFO"},
+    {"experiment_fifo", "", "sweep {D}/fifo --out {D}/out", "{D}/fifo: error: cannot read"},
+    {"summary_fifo", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1}\n",
+     "check {D}/fifo {D}/f.yaml", "{D}/fifo: error: cannot read the summary file: it is a FIFO"},
+    {"baseline_fifo", "", "check {S}/tests/data/summary_ok.json {D}/fifo",
+     "{D}/fifo: error: cannot read"},
+    {"compare_fifo", "", "compare {D}/fifo {S}/tests/data/summary_ok.json",
+     "{D}/fifo: error: cannot read the summary file: it is a FIFO"},
+    // every yaml walk has a node budget: 9^9 nodes named in a few hundred bytes
+    {"alias_bomb",
+     "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c "
+     "[*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e "
+     "[*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\ng: &g "
+     "[*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i "
+     "[*h,*h,*h,*h,*h,*h,*h,*h,*h]\n",
+     "run {D}/f.yaml",
+     "{D}/f.yaml:1:14: error: aliases expand to more than 100000 nodes (an alias bomb?)"},
+    {"alias_bomb_experiment",
+     "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c "
+     "[*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e "
+     "[*d,*d,*d,*d,*d,*d,*d,*d,*d]\nf: &f [*e,*e,*e,*e,*e,*e,*e,*e,*e]\ng: &g "
+     "[*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i "
+     "[*h,*h,*h,*h,*h,*h,*h,*h,*h]\n",
+     "sweep {D}/f.yaml --out {D}/out", "error: aliases expand to more than 100000 nodes"},
+    {"settle_huge", "outcome: {settle_s: 1e7}\n", "run {D}/f.yaml",
+     "{D}/f.yaml:1:21: error: 'outcome.settle_s' must be at most 60 s"},
     {"scenario_directory", "duration: 1\n", "run {D}",
      "error: cannot open the scenario file: it is a directory"},
     {"variant_scenario_missing",
@@ -172,6 +206,11 @@ const BadInput kCases[] = {
     {"set_typo", "", "run {S}/scenarios/stand.yaml --set controller.cpg.mj=0.1",
      "--set controller.cpg.mj=0.1: error: unknown key 'controller.cpg.mj' (did you mean "
      "'controller.cpg.mi'?)"},
+    // a document that is not a mapping takes no --set (yaml-cpp threw BadSubscript)
+    {"set_on_a_list_document", "- a\n- b\n", "run --set duration=1 {D}/f.yaml",
+     "{D}/f.yaml:1:1: error: 'document' must be a mapping"},
+    {"set_empty_value", "", "run {S}/scenarios/stand.yaml --set duration=",
+     "--set duration=: error: 'duration' has no value"},
     {"set_wrong_type", "", "run {S}/scenarios/stand.yaml --set duration=soon",
      "--set duration=soon: error: 'duration' must be a number"},
     {"set_through_a_value", "", "run {S}/scenarios/stand.yaml --set duration.x=1",
@@ -303,6 +342,20 @@ const BadInput kCases[] = {
      "'limit.batch' must be 2..1000"},
     {"experiment_duplicate", EXPERIMENT("trials: 2\n"), "sweep {D}/f.yaml --out {D}/out",
      "{D}/f.yaml:3:1: error: duplicate key 'trials'"},
+    // the experiment's scenario is blamed for its own faults, not the experiment's 'set'
+    {"scenario_not_yaml_mapping", "scenario: {S}/models/amos2/README.md\ntrials: 1\n",
+     "sweep {D}/f.yaml --out {D}/out", "{S}/models/amos2/README.md:"},
+    {"name_escapes_out", EXPERIMENT("name: ../../x\n"), "sweep {D}/f.yaml",
+     "{D}/f.yaml:3:7: error: 'name' must be a file name, without '/'"},
+    {"name_dotdot", EXPERIMENT("name: ..x\n"), "sweep {D}/f.yaml", "'name' must not contain '..'"},
+    {"name_dash", EXPERIMENT("name: -rf\n"), "sweep {D}/f.yaml", "'name' must not start with '-'"},
+    {"name_protocol", EXPERIMENT("name: \"pipe:x\"\n"), "sweep {D}/f.yaml",
+     "'name' must not start with a protocol prefix"},
+    {"choice_too_long", EXPERIMENT("randomize:\n  latency_steps: {choice: [{C1001}]}\n"),
+     "sweep {D}/f.yaml --out {D}/out",
+     "'randomize.latency_steps.choice' lists 1001 values (at most 1000)"},
+    {"vary_list_too_long", EXPERIMENT("vary:\n  scale.mass: [{C1001}]\n"),
+     "sweep {D}/f.yaml --out {D}/out", "'vary.scale.mass' lists 1001 values (at most 1000"},
     {"scenario_missing", "scenario: nothing.yaml\n", "sweep {D}/f.yaml --out {D}/out",
      "{D}/f.yaml:1:11: error: 'scenario' '{D}/nothing.yaml' does not exist"},
     // baselines, summaries, compare, limit
@@ -320,12 +373,43 @@ const BadInput kCases[] = {
     {"summary_more_successes", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1}\n",
      "check {S}/tests/data/summary_too_many.json {D}/f.yaml",
      "summary_too_many.json: error: cell height 10 cm has inconsistent counts"},
+    // compare, check and --fail-if-worse run the same consistency test
+    {"summary_huge_trials", "level: 0.05\nheights:\n  - {height_m: 0.1, rate: 1}\n",
+     "check {S}/tests/data/summary_huge_trials.json {D}/f.yaml",
+     "summary_huge_trials.json: error: cell height 10 cm has inconsistent counts: it claims "
+     "2147483647 trials (1..1000000)"},
+    {"compare_huge_trials", "",
+     "compare {S}/tests/data/summary_huge_trials.json {S}/tests/data/summary_ok.json",
+     "claims 2147483647 trials (1..1000000)"},
+    {"compare_bad_rate", "",
+     "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_bad_rate.json",
+     "summary_bad_rate.json: error: cell height 10 cm has inconsistent counts: it has a rate "
+     "that is not successes / trials"},
+    {"fail_if_worse_outcomes", "",
+     "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_outcomes_sum.json "
+     "--fail-if-worse 0.05",
+     "has outcomes adding up to 19, not its 20 trials"},
+    {"compare_zero_trials", "",
+     "compare {S}/tests/data/summary_zero_trials.json {S}/tests/data/summary_ok.json",
+     "has inconsistent counts"},
     {"compare_disjoint", "",
      "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_other_cell.json",
      "shares no cell with"},
     {"compare_level", "",
      "compare {S}/tests/data/summary_ok.json {S}/tests/data/summary_ok.json --fail-if-worse 2",
      "--fail-if-worse: error: the level must be in (0, 1)"},
+    // render: no frame is an error; a video path is never an option or a protocol
+    {"render_no_frame_fps", "", "render {S}/scenarios/stand.yaml --out {D}/frames --fps 1e-9",
+     "--fps: error: gives no frame"},
+    {"render_no_frame_duration", "",
+     "render {S}/scenarios/stand.yaml --out {D}/frames --duration 1e-9",
+     "--fps: error: gives no frame"},
+    {"video_dash", "", "render {S}/scenarios/stand.yaml --video=-y.mp4",
+     "--video: error: must not start with '-'"},
+    {"video_pipe", "", "render {S}/scenarios/stand.yaml --video pipe:1",
+     "--video: error: must be a file path, not a protocol"},
+    {"video_file_protocol", "", "render {S}/scenarios/stand.yaml --video file:x.mp4",
+     "--video: error: must be a file path, not a protocol"},
     {"limit_target", EXPERIMENT("heights: [0.1]\n"),
      "limit {D}/f.yaml --target 0.5,1.2 --out {D}/out",
      "--target 0.5,1.2: error: each target must be a rate in (0, 1)"},
@@ -358,7 +442,7 @@ std::string generated_urdf(const std::string& name) {
     for (int i = 0; i < 40000; ++i) xml += "<x>";
     return xml;
   }
-  const int links = name == "long_chain" ? 2000 : 40000;
+  const int links = name == "long_chain" ? 2000 : name == "hundred_links" ? 100 : 40000;
   for (int i = 0; i < links; ++i) {
     xml += "<link name=\"l" + std::to_string(i) + "\">" + inertial + "</link>\n";
     if (i > 0)
@@ -442,8 +526,48 @@ const BadUrdf kUrdfCases[] = {
      "error: link 'trunk_front' is on a cycle of joints"},
     {"unknown_child", "<child link=\"R1_coxa\"/>", "<child link=\"R1_hip\"/>",
      "{D}/robot.urdf:{L}: error: joint 'R1_TC' names unknown link 'R1_hip'"},
+    // every number is read, <visual> and sensor attributes included
+    {"visual_nan", "<geometry><box size=\"0.3 0.066 0.071\"/></geometry>\n    </visual>",
+     "<geometry><box size=\"0.3 nan 0.071\"/></geometry>\n    </visual>",
+     "{D}/robot.urdf:{L}: error: <box> attribute 'size' is not a finite decimal number: 'nan'"},
+    {"visual_text",
+     "<geometry><cylinder radius=\"0.01\" length=\"0.0150\"/></geometry>\n    "
+     "</visual>",
+     "<geometry><cylinder radius=\"abc\" length=\"0.0150\"/></geometry>\n    </visual>",
+     "{D}/robot.urdf:{L}: error: <cylinder> attribute 'radius' is not a finite decimal number"},
+    {"update_rate_hex", "type=\"contact\" update_rate=\"20\"",
+     "type=\"contact\" update_rate=\"0x10\"",
+     "{D}/robot.urdf:{L}: error: <sensor> attribute 'update_rate' is not a finite decimal "
+     "number: '0x10'"},
+    {"update_rate_text", "type=\"infrared\" update_rate=\"20\"",
+     "type=\"infrared\" update_rate=\"abc\"",
+     "{D}/robot.urdf:{L}: error: <sensor> attribute 'update_rate' is not a finite decimal"},
+    {"update_rate_huge", "type=\"contact\" update_rate=\"20\"",
+     "type=\"contact\" update_rate=\"1e9\"", "update_rate is 1e+09 Hz, outside the plausible"},
+    // plausible ranges with units: a unit mix-up is named as the likely cause
+    {"mass_grams", "<mass value=\"1.9800\"/>", "<mass value=\"1980\"/>",
+     "{D}/robot.urdf:{L}: error: the mass of link 'trunk_rear' is 1980 kg, outside the plausible "
+     "0.0001..50 kg (grams? urdf masses are kilograms)"},
+    {"inertia_huge",
+     "<inertia ixx=\"4.5000e-06\" ixy=\"0\" ixz=\"0\" iyy=\"1.1438e-05\" iyz=\"0\" "
+     "izz=\"1.1438e-05\"/>",
+     "<inertia ixx=\"4.5\" ixy=\"0\" ixz=\"0\" iyy=\"11.438\" iyz=\"0\" izz=\"11.438\"/>",
+     "{D}/robot.urdf:{L}: error: the largest principal inertia of link 'R1_coxa' is 11.438 kg m^2"},
+    {"radius_millimetres", "<sphere radius=\"0.012\"/>", "<sphere radius=\"12\"/>",
+     "{D}/robot.urdf:{L}: error: collision 'R1_tibia_foot' radius is 12 m, outside the plausible "
+     "0.0001..5 m (millimetres? urdf lengths are metres)"},
+    {"origin_millimetres", "<origin xyz=\"0.0850 -0.08 0\"", "<origin xyz=\"85 -80 0\"",
+     "{D}/robot.urdf:{L}: error: <origin> offset |xyz| is 116.7"},
+    {"effort_kg_cm", "effort=\"2.9\" velocity=\"6.160\"", "effort=\"2900\" velocity=\"6.160\"",
+     "{D}/robot.urdf:{L}: error: the effort of joint 'R1_TC' is 2900 N m, outside the plausible"},
+    {"velocity_degrees", "effort=\"2.9\" velocity=\"6.160\"", "effort=\"2.9\" velocity=\"353\"",
+     "{D}/robot.urdf:{L}: error: the velocity of joint 'R1_TC' is 353 rad/s"},
+    {"limit_degrees", "<limit lower=\"-1.2217\" upper=\"1.2217\"",
+     "<limit lower=\"-70\" upper=\"70\"",
+     "{D}/robot.urdf:{L}: error: a limit of joint 'R1_TC' is -70 rad, outside the plausible"},
     {"deep_xml", "", "", "{D}/robot.urdf:2: error: XML nested deeper than 32 elements"},
-    {"long_chain", "", "", "error: more than 512 links"},
+    {"long_chain", "", "", "error: more than 64 links"},
+    {"hundred_links", "", "", "error: more than 64 links"},
     {"huge_chain", "", "", "{D}/robot.urdf: error: is larger than 4 MiB"},
 };
 

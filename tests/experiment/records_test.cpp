@@ -14,7 +14,7 @@ std::string record(const std::string& index, const std::string& seed) {
 
 std::string error_of(const std::string& text) {
   try {
-    record_from_json(text, "t.json");
+    record_from_json(text, "t.json", false);
   } catch (const Error& e) {
     return e.what();
   }
@@ -22,7 +22,7 @@ std::string error_of(const std::string& text) {
 }
 
 TEST(Records, AcceptsTheLargestSeedExactly) {
-  const TrialRecord r = record_from_json(record("3", "18446744073709551615"), "t.json");
+  const TrialRecord r = record_from_json(record("3", "18446744073709551615"), "t.json", false);
   EXPECT_EQ(r.seed, 18446744073709551615ull);
   EXPECT_EQ(r.index, 3);
 }

@@ -68,5 +68,26 @@ TEST(MannWhitney, SmallestPIsTwoSplitsOfAll) {
   EXPECT_NEAR(mann_whitney_smallest_p(2, 2), 2.0 / 6, 1e-12);
 }
 
+// the largest counts an int holds: no overflow (ubsan), finite answers
+TEST(Stats, LargestCountsStayFinite) {
+  const int n = 2147483647;
+  const Interval w = wilson_interval(n, n);
+  EXPECT_EQ(w.hi, 1.0);
+  EXPECT_GT(w.lo, 0.999999);
+  const Interval h = wilson_interval(n / 2, n);
+  EXPECT_NEAR(h.lo, 0.5, 1e-4);
+  EXPECT_NEAR(h.hi, 0.5, 1e-4);
+  const Interval d = newcombe_difference(n / 2, n, n / 2, n);
+  EXPECT_NEAR(d.lo, 0.0, 1e-4);
+  EXPECT_NEAR(d.hi, 0.0, 1e-4);
+}
+
+TEST(Stats, NoTrialsGiveTheWholeRangeNotNan) {
+  const Interval d = newcombe_difference(0, 0, 1, 2);
+  EXPECT_EQ(d.lo, -1.0);
+  EXPECT_EQ(d.hi, 1.0);
+  EXPECT_EQ(fisher_exact_two_sided(0, 0, 1, 2), 1.0);
+}
+
 }  // namespace
 }  // namespace amosclimb

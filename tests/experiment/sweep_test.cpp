@@ -2,6 +2,7 @@
 // replay, setup errors, numerical failures, the regression check and scheduler array variables.
 #include <gtest/gtest.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "test_paths.hpp"
@@ -141,45 +141,50 @@ TEST_F(SweepTest, MergeRefusesShardsOfAnotherExperiment) {
   }
 }
 
-// starts the sweep in its own process group, so that killing the group kills its workers too
-pid_t start_sweep_in_background(const std::string& experiment, const std::string& out) {
+// --- fault injection: AMOSCLIMB_TEST_FAULT=KIND:ID makes one worker misbehave on cue ------------
+
+// runs the cli with the fault hook set for one trial
+test::CommandResult with_fault(const std::string& fault, const std::string& args) {
+  ::setenv("AMOSCLIMB_TEST_FAULT", fault.c_str(), 1);
+  const auto r = test::run_cli(args);
+  ::unsetenv("AMOSCLIMB_TEST_FAULT");
+  return r;
+}
+
+// a sweep started as a direct child of this process (so its orphans come back to us)
+pid_t start_sweep(const std::string& experiment, const std::string& out, const std::string& fault) {
   const pid_t pid = fork();
   if (pid == 0) {
-    ::setpgid(0, 0);
+    ::setenv("AMOSCLIMB_TEST_FAULT", fault.c_str(), 1);
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))
       _exit(127);
     ::execl(AMOSCLIMB_BINARY, "amosclimb", "sweep", experiment.c_str(), "--out", out.c_str(),
-            "--jobs", "1", "--quiet", static_cast<char*>(nullptr));
+            "--jobs", "2", "--quiet", static_cast<char*>(nullptr));
     _exit(127);
   }
-  ::setpgid(pid, pid);  // also from the parent, so the group exists before any kill
   return pid;
 }
 
-bool has_record(const std::string& dir) {
-  for (const auto& name : trial_files(dir)) {
-    if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) return true;
-  }
-  return false;
-}
-
-TEST_F(SweepTest, ResumeAfterSigkillGivesTheUninterruptedSummary) {
+// killing only the parent ends its workers (PR_SET_PDEATHSIG), frees the lock, and --resume
+// completes the sweep to the uninterrupted summary
+TEST_F(SweepTest, KillingTheParentEndsItsWorkersAndResumeCompletes) {
   const std::string e = write_experiment(small_experiment());
   const std::string out = path("killed");
-  const pid_t pid = start_sweep_in_background(e, out);
-  ASSERT_GT(pid, 0);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!has_record(out) && std::chrono::steady_clock::now() < deadline) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
-  ::kill(-pid, SIGKILL);
+  // orphaned workers are re-parented to this process, so that waiting for them cannot race
+  ASSERT_EQ(::prctl(PR_SET_CHILD_SUBREAPER, 1), 0);
+  const pid_t pid = start_sweep(e, out, "kill-parent:h0.090_t001");
   int status = 0;
-  ::waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "the sweep finished before it could be killed";
-  const auto left = trial_files(out);
-  ASSERT_GE(left.size(), 1u);
-  ASSERT_LT(left.size(), 4u) << "the kill came too late to interrupt the sweep";
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << status;
+  // every worker left is ended with its parent: by SIGKILL, not its own 30 s alarm
+  int orphans = 0;
+  for (pid_t w; (w = ::waitpid(-1, &status, 0)) > 0; ++orphans) {
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL) << w << ": " << status;
+  }
+  ::prctl(PR_SET_CHILD_SUBREAPER, 0);
+  EXPECT_GE(orphans, 1);
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  EXPECT_LT(trial_files(out).size(), 4u);
   // what a writer killed between its write and its rename leaves behind
   test::write_file(out + "/trials/h0.130_t001.json.tmp.999999", "{\"id\": ");
 
@@ -195,25 +200,122 @@ TEST_F(SweepTest, ResumeAfterSigkillGivesTheUninterruptedSummary) {
 
 // a worker killed from outside leaves no record: the sweep says so, exits 1, and --resume reruns it
 TEST_F(SweepTest, AWorkerKilledFromOutsideFailsTheSweepUntilResumed) {
-  const std::string e = write_experiment(small_experiment(", \"duration=20\""));
+  const std::string e = write_experiment(small_experiment());
   const std::string out = path("out");
-  const std::string cmd = std::string("sh -c '") + AMOSCLIMB_BINARY + " sweep " + e + " --out " +
-                          out + " --jobs 1 --quiet 2>" + path("err.txt") +
-                          " & p=$!; sleep 0.3; pkill -KILL -P $p; wait $p; echo $? >" +
-                          path("rc.txt") + "'";
-  ASSERT_EQ(std::system(cmd.c_str()), 0);
-  EXPECT_EQ(test::read_file(path("rc.txt")), "1\n");
-  const std::string err = test::read_file(path("err.txt"));
-  EXPECT_NE(err.find("sweep: error: 1 trials have no record (their worker was stopped from "
-                     "outside): h0.090_t00"),
+  const auto r =
+      with_fault("sigkill:h0.090_t001", "sweep " + e + " --out " + out + " --jobs 1 --quiet");
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("sweep: error: 1 trials have no record (their worker was stopped from "
+                       "outside): h0.090_t001; rerun them with --resume\n"),
             std::string::npos)
-      << err;
-  EXPECT_NE(err.find("; rerun them with --resume\n"), std::string::npos) << err;
+      << r.err;
   EXPECT_FALSE(fs::exists(out + "/summary.json"));
   EXPECT_EQ(trial_files(out).size(), 3u);
   const std::string resumed = sweep(e, out, "--resume");
   EXPECT_EQ(trial_files(out).size(), 4u);
   EXPECT_EQ(resumed, sweep(e, path("whole"), "--jobs 2"));
+}
+
+// a stopped worker (SIGSTOP) is ended by the parent's watchdog: a timeout, the sweep goes on,
+// and --resume reruns it to the uninterrupted summary
+TEST_F(SweepTest, AStoppedWorkerBecomesATimeoutAndResumeCompletes) {
+  const std::string e = write_experiment(small_experiment());
+  const std::string out = path("out");
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = with_fault("stop:h0.090_t001",
+                            "sweep " + e + " --out " + out + " --jobs 2 --quiet --max-wall 2");
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("sweep: error: 1 trials were ended by the watchdog"), std::string::npos)
+      << r.err;
+  EXPECT_LT(seconds, 30.0);
+  // the sweep went on: every trial has its record and the summary is written
+  EXPECT_EQ(trial_files(out).size(), 4u);
+  EXPECT_TRUE(fs::exists(out + "/summary.json"));
+  const std::string record = test::read_file(out + "/trials/h0.090_t001.json");
+  EXPECT_NE(record.find("\"reason\": \"watchdog\""), std::string::npos) << record;
+  const std::string resumed = sweep(e, out, "--resume");
+  EXPECT_EQ(resumed, sweep(e, path("whole"), "--jobs 2"));
+}
+
+// a record that cannot be written (a full disk) ends every worker, is reported once with its
+// errno, writes no summary, holds no lock: --resume completes the sweep
+TEST_F(SweepTest, AFullDiskEndsTheWorkersReportsOnceAndResumeCompletes) {
+  const std::string e = write_experiment(small_experiment());
+  const std::string out = path("out");
+  const auto r =
+      with_fault("enospc:h0.090_t001", "sweep " + e + " --out " + out + " --jobs 2 --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(count_lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("h0.090_t001.json: error: cannot write the trial record (No space left on "
+                       "device); the sweep stopped its workers, --resume continues it"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out + "/summary.json"));
+  const std::string resumed = sweep(e, out, "--resume --jobs 2");
+  EXPECT_EQ(resumed, sweep(e, path("whole"), "--jobs 2"));
+}
+
+// truncated, edited and misplaced records are moved to trials/rejected/ with their reason and
+// rerun; the resumed summary is the original's
+TEST_F(SweepTest, ResumeMovesBadRecordsAsideAndRerunsThem) {
+  const std::string e = write_experiment(small_experiment());
+  const std::string out = path("out");
+  const std::string original = sweep(e, out, "--jobs 2");
+  ASSERT_FALSE(original.empty());
+  const std::string trials = out + "/trials/";
+  test::write_file(trials + "h0.090_t000.json", "{\"id\": ");  // truncated
+  std::string edited = test::read_file(trials + "h0.130_t000.json");
+  const auto at = edited.find("\"outcome\": \"") + 12;
+  edited.replace(at, edited.find('"', at) - at, "climbed");
+  if (edited == test::read_file(trials + "h0.130_t000.json")) {
+    edited.replace(at, edited.find('"', at) - at, "fell");
+  }
+  test::write_file(trials + "h0.130_t000.json", edited);  // edited, checksum kept
+  // another trial's record under this name
+  test::write_file(trials + "h0.130_t001.json", test::read_file(trials + "h0.090_t001.json"));
+  const auto r = test::run_cli("sweep " + e + " --out " + out + " --quiet --resume --jobs 2");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("ran 3 trials"), std::string::npos) << r.err;
+  EXPECT_EQ(test::read_file(out + "/summary.json"), original);
+  const std::string rejected = trials + "rejected/";
+  EXPECT_NE(test::read_file(rejected + "h0.090_t000.json.reason").find("bad trial record"),
+            std::string::npos);
+  EXPECT_NE(test::read_file(rejected + "h0.130_t000.json.reason")
+                .find("its fields do not reproduce its checksum"),
+            std::string::npos);
+  EXPECT_NE(test::read_file(rejected + "h0.130_t001.json.reason")
+                .find("its id 'h0.090_t001' is not its file name"),
+            std::string::npos);
+}
+
+// no summary from a record that fails its checksum: merge names it and writes nothing
+TEST_F(SweepTest, MergeRefusesAnEditedRecord) {
+  const std::string e = write_experiment(small_experiment());
+  sweep(e, path("whole"), "--jobs 2");
+  std::string record = test::read_file(path("whole/trials/h0.090_t000.json"));
+  record.replace(record.find("\"seed\": "), 8, "\"seed\": 1");
+  test::write_file(path("whole/trials/h0.090_t000.json"), record);
+  const auto m = test::run_cli("merge " + path("whole") + " --out " + path("merged"));
+  EXPECT_EQ(m.exit_code, 2) << m.err;
+  EXPECT_EQ(count_lines(m.err), 1) << m.err;
+  EXPECT_NE(m.err.find("1 of 4 planned trials have no valid record (h0.090_t000)"),
+            std::string::npos)
+      << m.err;
+  EXPECT_FALSE(fs::exists(path("merged/summary.json")));
+}
+
+// the records stay inside --out: a symlinked trials/ is refused before anything runs
+TEST_F(SweepTest, ASymlinkedTrialsFolderIsRefused) {
+  const std::string e = write_experiment(small_experiment());
+  fs::create_directories(path("elsewhere"));
+  fs::create_directories(path("out"));
+  fs::create_directory_symlink(path("elsewhere"), path("out/trials"));
+  const auto r = test::run_cli("sweep " + e + " --out " + path("out") + " --quiet");
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("out/trials: error: is a symbolic link"), std::string::npos) << r.err;
+  EXPECT_TRUE(fs::is_empty(path("elsewhere")));
 }
 
 // a setup error inside a worker is the outcome 'error', never a physics failure, and is retried
@@ -364,14 +466,15 @@ class CheckTest : public SweepTest {
  protected:
   std::string summary(int successes, int trials) const {
     const std::string file = path("summary_" + std::to_string(successes) + ".json");
-    test::write_file(file,
-                     "{\"schema_version\": 2, \"experiment\": \"hand\", \"config_hash\": \"0\",\n"
-                     " \"keys\": [\"world.step_obstacle.height\"], \"cells\": [\n"
-                     "  {\"values\": {\"world.step_obstacle.height\": 0.13}, \"trials\": " +
-                         std::to_string(trials) + ", \"successes\": " + std::to_string(successes) +
-                         ", \"rate\": 0.5, \"wilson95\": [0.0, 1.0], \"outcomes\": {\"climbed\": " +
-                         std::to_string(successes) +
-                         ", \"stuck\": " + std::to_string(trials - successes) + "}}\n ]}\n");
+    test::write_file(
+        file,
+        "{\"schema_version\": 2, \"experiment\": \"hand\", \"config_hash\": \"0\",\n"
+        " \"keys\": [\"world.step_obstacle.height\"], \"cells\": [\n"
+        "  {\"values\": {\"world.step_obstacle.height\": 0.13}, \"trials\": " +
+            std::to_string(trials) + ", \"successes\": " + std::to_string(successes) +
+            ", \"rate\": " + std::to_string(static_cast<double>(successes) / trials) +
+            ", \"wilson95\": [0.0, 1.0], \"outcomes\": {\"climbed\": " + std::to_string(successes) +
+            ", \"stuck\": " + std::to_string(trials - successes) + "}}\n ]}\n");
     return file;
   }
 

@@ -5,7 +5,8 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const auto r = amosclimb::record_from_json(amosclimb::fuzz::text(data, size), "fuzz.json");
+    const auto r =
+        amosclimb::record_from_json(amosclimb::fuzz::text(data, size), "fuzz.json", false);
     amosclimb::summarize({r}, "fuzz", "0");
   } catch (const amosclimb::Error&) {
   }

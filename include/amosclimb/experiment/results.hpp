@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/experiment.hpp"
 #include "amosclimb/experiment/outcome.hpp"
 #include "amosclimb/experiment/trial.hpp"
@@ -12,6 +13,9 @@
 namespace amosclimb {
 
 inline constexpr int kSummarySchemaVersion = 2;
+// what a summary may claim: bounds that keep every statistics loop short
+inline constexpr int kMaxCellTrials = 1000000;
+inline constexpr int kMaxSummaryCells = 10000;
 
 // one finished trial as stored in DIR/trials/ID.json
 struct TrialRecord {
@@ -62,7 +66,12 @@ void write_results(const SweepSummary& s, const std::vector<TrialRecord>& record
                    const std::string& dir);
 std::string summary_table(const SweepSummary& s);
 std::string summary_csv(const SweepSummary& s);
+// reads and checks a summary (check_summary): compare, check and --fail-if-worse all read
+// through here
 SweepSummary read_summary(const std::string& path);
+// throws "PATH: error: cell ... has inconsistent counts: it ..." when trials, successes,
+// outcomes, rate and interval contradict each other, or a count is out of bounds
+void check_summary(const SweepSummary& s, const std::string& path);
 
 // the same values, whatever their order (numbers compared by value)
 bool same_values(const Values& a, const Values& b);
@@ -77,12 +86,24 @@ std::string cell_text(const Values& values);
 
 // json (json/records.cpp)
 std::string record_to_json(const TrialRecord& r);
-TrialRecord record_from_json(const std::string& text, const std::string& source);
+// the record must carry a checksum its fields reproduce (require_checksum false: when present)
+TrialRecord record_from_json(const std::string& text, const std::string& source,
+                             bool require_checksum = true);
 std::string summary_to_json(const SweepSummary& s);
+// parses a summary without checking it (read_summary checks)
+SweepSummary summary_from_text(const std::string& text, const std::string& path);
 // one row per trial: every field of `run --json`, the cell and the drawn values
 std::string trials_csv(const std::vector<TrialRecord>& records);
 
-// writes text to path through a temporary file in the same directory, fsync'd, then renamed
+// a file that could not be written: "PATH: error: cannot write the file (ERRNO TEXT)"
+class WriteError : public Error {
+ public:
+  WriteError(const std::string& path, int error);
+  int code;  // the errno
+};
+
+// writes text to path through a temporary file in the same directory (mkstemp), fsync'd, then
+// renamed; throws WriteError
 void write_atomically(const std::string& path, const std::string& text);
 
 }  // namespace amosclimb

@@ -24,14 +24,23 @@ struct SweepOptions {
   bool progress = true;
   bool refuse_foreign = true;  // refuse an --out that holds another experiment
   double max_wall_s = 900.0;   // wall-clock guard per trial [s]; 0: none
+  bool out_given = true;       // out_dir named by --out: it may itself be a symlink
 };
 
 // what a sweep did: trials run, trials whose worker left no record (killed from outside),
 // trials that ended in an error (not physics); the last two rerun on --resume
+// the reason of a record the parent's watchdog wrote (outcome timeout, rerun on resume)
+inline constexpr const char* kWatchdogReason = "watchdog";
+
+// what a sweep did: trials run, trials whose worker left no record (killed from outside),
+// trials that ended in an error (not physics), trials whose worker the watchdog ended; the
+// last three rerun on --resume
 struct SweepReport {
   int ran = 0;
   std::vector<std::string> missing;
   std::vector<std::string> errors;
+  std::vector<std::string> watchdog;
+  std::string hash;  // the experiment's config hash
 };
 
 // the hash of everything that decides a trial: experiment, scenario(s) and urdf texts;
@@ -48,6 +57,22 @@ SweepReport run_sweep(const Experiment& e, const SweepOptions& o);
 // runs the given trials into o.out_dir (the worker pool of run_sweep, for adaptive searches)
 SweepReport run_trials(const Experiment& e, const std::vector<TrialSpec>& specs,
                        const SweepOptions& o);
+
+// the trials of one shard, in order
+std::vector<TrialSpec> shard_of(const std::vector<TrialSpec>& specs, const Shard& shard);
+
+// one planned trial's record in dir checked: parsed, its checksum reproduced, its id its file
+// name, its index, trial, seed and cell the plan's, its config hash `hash` (unless empty).
+// "" (and *out filled) when it stands, else the reason it is refused
+std::string check_record(const std::string& dir, const TrialSpec& spec, const std::string& hash,
+                         TrialRecord* out);
+// moves DIR/trials/ID.json to DIR/trials/rejected/ with the reason in ID.json.reason
+void reject_record(const std::string& dir, const std::string& id, const std::string& reason);
+// the planned trials' records (each checked, found in the first dir that holds it), in plan
+// order; throws naming what is missing or refused, so no summary is written from less
+std::vector<TrialRecord> planned_records(const std::vector<std::string>& dirs,
+                                         const std::vector<TrialSpec>& specs,
+                                         const std::string& hash);
 
 // the shard from --shard or the scheduler's array variables (slurm, kubernetes, aws batch)
 Shard shard_from_environment(int explicit_count);

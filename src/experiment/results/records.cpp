@@ -1,7 +1,8 @@
 // trial records, summaries and their csv tables (nlohmann-json lives in this folder only).
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -9,6 +10,8 @@
 #include <unordered_map>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/core/file_text.hpp"
+#include "amosclimb/core/rng.hpp"
 #include "amosclimb/experiment/sweep.hpp"
 #include "result_json.hpp"
 
@@ -227,13 +230,41 @@ json record_json(const TrialRecord& r) {
   return j;
 }
 
-std::string record_to_json(const TrialRecord& r) {
-  return record_json(r).dump(1) + "\n";
+namespace {
+
+// fnv-1a over the record's fields in json's own canonical form (sorted keys, shortest numbers):
+// any edit to a field changes it, a change of layout or spacing does not
+std::string checksum_of(json j) {
+  j.erase("checksum");
+  char buf[24];
+  std::snprintf(buf, sizeof buf, "fnv1a:%016llx",
+                static_cast<unsigned long long>(text_hash(j.dump())));
+  return buf;
 }
 
-TrialRecord record_from_json(const std::string& text, const std::string& source) {
+void check_checksum(const json& j, bool required) {
+  if (!j.contains("checksum")) {
+    if (required) throw Error("it has no checksum (written by another program, or edited)");
+    return;
+  }
+  if (!j["checksum"].is_string() || j["checksum"].get<std::string>() != checksum_of(j))
+    throw Error("its fields do not reproduce its checksum (edited or damaged)");
+}
+
+}  // namespace
+
+std::string record_to_json(const TrialRecord& r) {
+  json j = record_json(r);
+  j["checksum"] = checksum_of(j);
+  return j.dump(1) + "\n";
+}
+
+TrialRecord record_from_json(const std::string& text, const std::string& source,
+                             bool require_checksum) {
   try {
     const auto j = json::parse(text);
+    if (!j.is_object()) throw Error("not a json object");
+    check_checksum(j, require_checksum);
     TrialRecord r;
     r.id = j.at("id").get<std::string>();
     r.index = whole_at<int>(j, "index");
@@ -285,10 +316,16 @@ std::string summary_to_json(const SweepSummary& s) {
 }
 
 SweepSummary read_summary(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error(located(path, 0, "cannot open the summary file"));
+  const std::string text =
+      read_file_bounded(path, "the summary file", 64u << 20, "not a sweep summary");
+  SweepSummary s = summary_from_text(text, path);
+  check_summary(s, path);
+  return s;
+}
+
+SweepSummary summary_from_text(const std::string& text, const std::string& path) {
   try {
-    const auto j = json::parse(in);
+    const auto j = json::parse(text);
     SweepSummary s;
     s.schema_version = j.contains("schema_version") ? whole_at<int>(j, "schema_version") : 1;
     if (s.schema_version != kSummarySchemaVersion)
@@ -385,11 +422,12 @@ std::string sweep_meta_to_json(const SweepMeta& m) {
 
 SweepMeta read_sweep_meta(const std::string& dir) {
   const std::string path = dir + "/sweep.json";
-  std::ifstream in(path);
-  if (!in)
+  if (!std::filesystem::exists(path))
     throw Error(located(path, 0, "cannot open the sweep description (is this a sweep directory?)"));
+  const std::string text =
+      read_file_bounded(path, "the sweep description", 1u << 20, "not a sweep description");
   try {
-    const auto j = json::parse(in);
+    const auto j = json::parse(text);
     SweepMeta m{j.at("experiment").get<std::string>(), j.at("scenario").get<std::string>(),
                 j.at("config_hash").get<std::string>(), j.value("version", ""), {}};
     if (j.contains("command_line")) {

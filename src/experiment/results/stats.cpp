@@ -6,7 +6,8 @@
 namespace amosclimb {
 namespace {
 
-double log_choose(int n, int k) {
+// counts are widened before any sum or product: 2147483647 x 2 must not overflow
+double log_choose(double n, double k) {
   return std::lgamma(n + 1.0) - std::lgamma(k + 1.0) - std::lgamma(n - k + 1.0);
 }
 
@@ -14,9 +15,9 @@ double log_choose(int n, int k) {
 
 Interval wilson_interval(int k, int n, double z) {
   if (n <= 0) return {};
-  const double p = static_cast<double>(k) / n, z2 = z * z;
-  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
-  const double half = z * std::sqrt(p * (1 - p) / n + z2 / (4.0 * n * n)) / (1 + z2 / n);
+  const double nd = n, p = static_cast<double>(k) / nd, z2 = z * z;
+  const double centre = (p + z2 / (2 * nd)) / (1 + z2 / nd);
+  const double half = z * std::sqrt(p * (1 - p) / nd + z2 / (4 * nd * nd)) / (1 + z2 / nd);
   Interval w{std::max(0.0, centre - half), std::min(1.0, centre + half)};
   if (k <= 0) w.lo = 0.0;  // the bound is 0 exactly; rounding leaves about 1e-17
   if (k >= n) w.hi = 1.0;
@@ -28,13 +29,15 @@ double binomial_cdf(int k, int n, double p) {
   if (k >= n) return 1.0;
   if (p <= 0) return 1.0;
   if (p >= 1) return 0.0;
+  // read_summary bounds n by kMaxCellTrials, so this loop is short
   double sum = 0.0;
-  for (int i = 0; i <= k; ++i)
+  for (long i = 0; i <= k; ++i)
     sum += std::exp(log_choose(n, i) + i * std::log(p) + (n - i) * std::log1p(-p));
   return std::min(1.0, sum);
 }
 
 Interval newcombe_difference(int k1, int n1, int k2, int n2, double z) {
+  if (n1 <= 0 || n2 <= 0) return {-1.0, 1.0};
   const double p1 = static_cast<double>(k1) / n1, p2 = static_cast<double>(k2) / n2;
   const Interval w1 = wilson_interval(k1, n1, z), w2 = wilson_interval(k2, n2, z);
   const double d = p2 - p1;
@@ -43,13 +46,14 @@ Interval newcombe_difference(int k1, int n1, int k2, int n2, double z) {
 
 double fisher_exact_two_sided(int k1, int n1, int k2, int n2) {
   // hypergeometric over the first row's successes with the margins fixed
-  const int successes = k1 + k2, total = n1 + n2;
-  const auto log_p = [&](int a) {
+  if (n1 <= 0 || n2 <= 0) return 1.0;
+  const long successes = static_cast<long>(k1) + k2, total = static_cast<long>(n1) + n2;
+  const auto log_p = [&](long a) {
     return log_choose(n1, a) + log_choose(n2, successes - a) - log_choose(total, successes);
   };
   const double observed = log_p(k1);
   double p = 0.0;
-  for (int a = std::max(0, successes - n2); a <= std::min(n1, successes); ++a) {
+  for (long a = std::max(0L, successes - n2); a <= std::min<long>(n1, successes); ++a) {
     const double lp = log_p(a);
     if (lp <= observed + 1e-7) p += std::exp(lp);
   }

@@ -3,9 +3,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
+#include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/results.hpp"
 #include "amosclimb/experiment/stats.hpp"
 
@@ -166,6 +168,61 @@ SweepSummary summarize(const std::vector<TrialRecord>& records, const std::strin
   }
   for (size_t i = 0; i < cells.size(); ++i) s.cells.push_back(finish_cell(cells[i], times[i]));
   return s;
+}
+
+namespace {
+
+// one cell's counts against each other; "" when they agree
+std::string cell_contradiction(const CellSummary& c) {
+  if (c.trials < 1 || c.trials > kMaxCellTrials)
+    return "claims " + std::to_string(c.trials) + " trials (1.." + std::to_string(kMaxCellTrials) +
+           ")";
+  if (c.successes < 0 || c.successes > c.trials)
+    return "claims " + std::to_string(c.successes) + " successes of " + std::to_string(c.trials) +
+           " trials";
+  long sum = 0, successes = 0;
+  for (const auto& [name, count] : c.outcomes) {
+    Outcome o{};
+    if (!outcome_from_string(name, o)) return "counts an unknown outcome '" + name + "'";
+    if (count < 0) return "counts " + std::to_string(count) + " '" + name + "' trials";
+    sum += count;
+    if (is_success(o)) successes += count;
+  }
+  if (sum != c.trials)
+    return "has outcomes adding up to " + std::to_string(sum) + ", not its " +
+           std::to_string(c.trials) + " trials";
+  if (successes != c.successes)
+    return "claims " + std::to_string(c.successes) + " successes but its outcomes hold " +
+           std::to_string(successes);
+  const double rate = static_cast<double>(c.successes) / c.trials;
+  if (!(std::abs(c.rate - rate) <= 1e-9)) return "has a rate that is not successes / trials";
+  if (!(0 <= c.wilson_lo && c.wilson_lo <= rate + 1e-9 && rate <= c.wilson_hi + 1e-9 &&
+        c.wilson_hi <= 1))
+    return "has a wilson interval that does not hold its rate";
+  if (c.reference && (c.reference->trials < 1 || c.reference->trials > kMaxCellTrials ||
+                      c.reference->successes < 0 || c.reference->successes > c.reference->trials))
+    return "has a reference with impossible counts";
+  if (c.time_to_climb_s && !(c.time_to_climb_s->q1 <= c.time_to_climb_s->median &&
+                             c.time_to_climb_s->median <= c.time_to_climb_s->q3))
+    return "has time-to-climb quartiles out of order";
+  return "";
+}
+
+}  // namespace
+
+void check_summary(const SweepSummary& s, const std::string& path) {
+  if (s.cells.empty()) throw Error(located(path, 0, "holds no cells"));
+  if (s.cells.size() > static_cast<size_t>(kMaxSummaryCells))
+    throw Error(located(path, 0, "holds more than " + std::to_string(kMaxSummaryCells) + " cells"));
+  std::set<std::string> seen;
+  for (const auto& c : s.cells) {
+    const std::string why = cell_contradiction(c);
+    if (!why.empty())
+      throw Error(
+          located(path, 0, "cell " + cell_text(c.values) + " has inconsistent counts: it " + why));
+    if (!seen.insert(cell_key(c.values)).second)
+      throw Error(located(path, 0, "cell " + cell_text(c.values) + " appears twice"));
+  }
 }
 
 std::string summary_csv(const SweepSummary& s) {

@@ -3,6 +3,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -71,10 +73,47 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
   return rec;
 }
 
-// the worker: runs one trial and writes its record; never returns
-[[noreturn]] void run_worker(const SweepContext& ctx, const TrialSpec& spec,
-                             const SweepOptions& o) {
-  int code = 0;
+// a worker that cannot write its record exits with this plus the errno
+constexpr int kWriteFailedExit = 100;
+
+// the test hook AMOSCLIMB_TEST_FAULT=KIND:TRIAL_ID makes one worker misbehave, so that the
+// fault-injection tests need no timing: stop (SIGSTOP itself), sigkill (killed as from
+// outside), kill-parent (SIGKILL its parent, then wait to be ended with it), enospc (its
+// record write fails with ENOSPC)
+std::string test_fault(const TrialSpec& spec) {
+  const char* v = std::getenv("AMOSCLIMB_TEST_FAULT");
+  if (!v) return "";
+  const std::string text = v;
+  const auto colon = text.find(':');
+  if (colon == std::string::npos || text.substr(colon + 1) != spec.id()) return "";
+  return text.substr(0, colon);
+}
+
+void apply_test_fault(const std::string& fault) {
+  if (fault == "stop") ::raise(SIGSTOP);
+  if (fault == "sigkill") ::raise(SIGKILL);
+  if (fault == "kill-parent") {
+    ::kill(::getppid(), SIGKILL);
+    ::alarm(30);  // a worker that outlives its parent ends here at the latest
+    for (;;) ::pause();
+  }
+}
+
+// the worker dies with the parent that forked it (parent_pid), even by SIGKILL
+void die_with_parent(pid_t parent_pid) {
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+  if (::getppid() != parent_pid) _exit(1);
+}
+
+// the worker: runs one trial and writes its record; never returns. lock_fd: the directory
+// lock, closed here so that a worker never holds it
+[[noreturn]] void run_worker(const SweepContext& ctx, const TrialSpec& spec, const SweepOptions& o,
+                             pid_t parent_pid, int lock_fd) {
+  die_with_parent(parent_pid);
+  if (lock_fd >= 0) ::close(lock_fd);
+  const std::string fault = test_fault(spec);
+  apply_test_fault(fault);
+  TrialRecord rec;
   try {
     const std::string& path = spec.cell.scenario;
     const Scenario s = parse_scenario(ctx.scenario_text.at(path), path, spec.overrides);
@@ -82,23 +121,25 @@ TrialRecord make_record(const TrialSpec& spec, const TrialResult& r, const std::
     hooks.max_wall_s = o.max_wall_s;
     const TrialResult r = run_trial(ctx.model, s, spec.seed, hooks);
     const auto height = s.step ? std::optional<double>(s.step->height) : std::nullopt;
-    write_atomically(trial_path(o.out_dir, spec),
-                     record_to_json(make_record(spec, r, ctx.hash, height)));
+    rec = make_record(spec, r, ctx.hash, height);
   } catch (const std::exception& e) {
-    // a setup or i/o error is its own outcome, retried on resume
+    // a setup error is its own outcome, retried on resume
     TrialResult r;
     r.outcome = Outcome::kError;
     r.message = e.what();
-    try {
-      write_atomically(trial_path(o.out_dir, spec),
-                       record_to_json(make_record(spec, r, ctx.hash, std::nullopt)));
-    } catch (const std::exception&) {
-      std::cerr << spec.id() << ": " << e.what() << "\n";
-      code = 4;
-    }
+    rec = make_record(spec, r, ctx.hash, std::nullopt);
   }
   std::fflush(nullptr);
-  _exit(code);
+  // the parent reports a failed write once, with its errno
+  if (fault == "enospc") _exit(kWriteFailedExit + ENOSPC);
+  try {
+    write_atomically(trial_path(o.out_dir, spec), record_to_json(rec));
+  } catch (const WriteError& e) {
+    _exit(kWriteFailedExit + std::min(e.code, 155));
+  } catch (const std::exception&) {
+    _exit(kWriteFailedExit);
+  }
+  _exit(0);
 }
 
 // a worker that crashed by itself (not stopped from outside)
@@ -108,18 +149,32 @@ bool crashed(int status) {
   return sig == SIGSEGV || sig == SIGFPE || sig == SIGABRT || sig == SIGBUS || sig == SIGILL;
 }
 
-// a worker that crashed without a record: ode giving up (exit 3) is a numerical failure,
-// anything else an error
-void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
-                  int status) {
+// the errno of a worker that could not write its record, or -1
+int write_failure(int status) {
+  if (!WIFEXITED(status) || WEXITSTATUS(status) < kWriteFailedExit) return -1;
+  return WEXITSTATUS(status) - kWriteFailedExit;
+}
+
+// a record the parent writes for its worker: a crash without a record (ode giving up, exit 3,
+// is a numerical failure, anything else an error), or the watchdog's timeout
+void record_for_worker(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
+                       Outcome outcome, const std::string& message, const std::string& reason) {
   TrialResult r;
-  const bool ode = WIFEXITED(status) && WEXITSTATUS(status) == 3;
-  r.outcome = ode ? Outcome::kNumericalFailure : Outcome::kError;
-  r.message = WIFSIGNALED(status)
-                  ? "worker crashed with signal " + std::to_string(WTERMSIG(status))
-                  : "worker exited with code " + std::to_string(WEXITSTATUS(status));
+  r.outcome = outcome;
+  r.message = message;
+  r.reason = reason;
   write_atomically(trial_path(dir, spec),
                    record_to_json(make_record(spec, r, ctx.hash, std::nullopt)));
+}
+
+void record_crash(const SweepContext& ctx, const TrialSpec& spec, const std::string& dir,
+                  int status) {
+  const bool ode = WIFEXITED(status) && WEXITSTATUS(status) == 3;
+  record_for_worker(ctx, spec, dir, ode ? Outcome::kNumericalFailure : Outcome::kError,
+                    WIFSIGNALED(status)
+                        ? "worker crashed with signal " + std::to_string(WTERMSIG(status))
+                        : "worker exited with code " + std::to_string(WEXITSTATUS(status)),
+                    "");
 }
 
 class Progress {
@@ -169,6 +224,11 @@ Outcome outcome_of(const std::string& path) {
   }
 }
 
+// a record the watchdog wrote: not a result of the trial, so rerun on resume like an error
+bool retried_on_resume(const TrialRecord& r) {
+  return r.result.outcome == Outcome::kError || r.result.reason == kWatchdogReason;
+}
+
 // what a killed sweep leaves: files written through path.tmp.PID but never renamed
 void remove_stale_temporaries(const std::string& dir) {
   for (const std::string& d : {dir, dir + "/trials"}) {
@@ -190,13 +250,19 @@ void prepare_dir(const std::string& dir) {
   remove_stale_temporaries(dir);
 }
 
-std::vector<TrialSpec> pending_trials(const std::vector<TrialSpec>& specs, const SweepOptions& o) {
+// the shard's trials that need a run. on resume a record stands when it is the planned trial's
+// and reproduces its checksum; anything else is moved to trials/rejected/ with the reason
+std::vector<TrialSpec> pending_trials(const std::vector<TrialSpec>& specs, const SweepOptions& o,
+                                      const std::string& hash) {
   std::vector<TrialSpec> todo;
-  for (const auto& spec : specs) {
-    if (spec.index % o.shard.count != o.shard.index) continue;
-    // an error (not physics) is retried on resume; every other record stands
-    const std::string path = trial_path(o.out_dir, spec);
-    if (o.resume && fs::exists(path) && outcome_of(path) != Outcome::kError) continue;
+  for (const auto& spec : shard_of(specs, o.shard)) {
+    if (o.resume && fs::exists(trial_path(o.out_dir, spec))) {
+      TrialRecord r;
+      const std::string why = check_record(o.out_dir, spec, hash, &r);
+      if (!why.empty()) reject_record(o.out_dir, spec.id(), why);
+      // an error (not physics) is retried on resume; every other record stands
+      if (why.empty() && !retried_on_resume(r)) continue;
+    }
     todo.push_back(spec);
   }
   return todo;
@@ -225,6 +291,7 @@ class DirLock {
   }
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
+  int fd() const { return fd_; }
 
  private:
   std::string path_;
@@ -242,8 +309,16 @@ void check_foreign(const std::string& dir, const std::string& hash) {
 }
 
 // records made with another configuration (or program version) must not be mixed in
+// (unreadable records are not an answer here: resume moves them aside)
 void check_resumable(const std::string& dir, const std::string& hash) {
-  for (const auto& r : read_records({dir})) {
+  for (const auto& entry : fs::directory_iterator(dir + "/trials")) {
+    if (entry.path().extension() != ".json" || !entry.is_regular_file()) continue;
+    TrialRecord r;
+    try {
+      r = record_from_json(read_text(entry.path().string()), entry.path().string());
+    } catch (const Error&) {
+      continue;
+    }
     if (r.config_hash != hash || r.version != AMOSCLIMB_VERSION) {
       throw Error(located(dir, 0,
                           "holds trial " + r.id + " of another configuration (hash " +
@@ -262,21 +337,32 @@ void write_meta(const SweepContext& ctx, const std::string& dir) {
 
 }  // namespace
 
+WriteError::WriteError(const std::string& path, int error)
+    : Error(located(path, 0, std::string("cannot write the file (") + std::strerror(error) + ")")),
+      code(error) {}
+
 void write_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw Error(located(path, 0, "cannot write the file"));
+  // a fresh name beside the target (mkstemp: O_EXCL, never through a planted link)
+  std::string tmp = path + ".tmp." + std::to_string(::getpid()) + ".XXXXXX";
+  const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
+  if (fd < 0) throw WriteError(path, errno);
   size_t written = 0;
+  int error = 0;
   while (written < text.size()) {
     const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n <= 0) break;
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      error = n < 0 ? errno : ENOSPC;
+      break;
+    }
     written += static_cast<size_t>(n);
   }
-  const bool ok = written == text.size() && ::fsync(fd) == 0;
-  ::close(fd);
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+  if (!error && (::fchmod(fd, 0644) != 0 || ::fsync(fd) != 0)) error = errno;
+  if (::close(fd) != 0 && !error) error = errno;
+  if (!error && std::rename(tmp.c_str(), path.c_str()) != 0) error = errno;
+  if (error) {
     ::unlink(tmp.c_str());
-    throw Error(located(path, 0, "cannot write the file"));
+    throw WriteError(path, error);
   }
 }
 
@@ -302,31 +388,101 @@ std::string experiment_hash(const Experiment& e) {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+// the running workers; whatever ends the pool (an error, an exception) ends them first
+class Workers {
+ public:
+  struct Entry {
+    TrialSpec spec;
+    Clock::time_point deadline;
+  };
+  ~Workers() { stop_all(); }
+  void stop_all() {
+    for (const auto& kv : running_) ::kill(kv.first, SIGKILL);
+    for (const auto& kv : running_) ::waitpid(kv.first, nullptr, 0);
+    running_.clear();
+  }
+  std::map<pid_t, Entry>& running() { return running_; }
+
+ private:
+  std::map<pid_t, Entry> running_;
+};
+
+// the parent's watchdog: a worker past --max-wall by its grace is stopped or wedged
+Clock::time_point deadline_of(const SweepOptions& o) {
+  if (o.max_wall_s <= 0) return Clock::time_point::max();
+  return Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                            std::chrono::duration<double>(o.max_wall_s * 1.1 + 2.0));
+}
+
+// the next worker to end (or to be ended by the watchdog): pid and status, or -1 when none runs
+pid_t next_ended(Workers& workers, int& status, bool& by_watchdog) {
+  by_watchdog = false;
+  while (!workers.running().empty()) {
+    const pid_t pid = ::waitpid(-1, &status, WNOHANG);
+    if (pid > 0) return pid;
+    if (pid < 0 && errno != EINTR) return -1;
+    for (const auto& [p, entry] : workers.running()) {
+      if (Clock::now() < entry.deadline) continue;
+      ::kill(p, SIGKILL);
+      ::waitpid(p, &status, 0);
+      by_watchdog = true;
+      return p;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return -1;
+}
+
 // the worker pool: at most `jobs` forked workers, one trial each
 SweepReport run_pool(const SweepContext& ctx, const std::vector<TrialSpec>& todo,
-                     const SweepOptions& o) {
+                     const SweepOptions& o, int lock_fd) {
   SweepReport report;
   report.ran = static_cast<int>(todo.size());
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   Progress progress(static_cast<int>(todo.size()), o.progress);
-  std::map<pid_t, TrialSpec> running;
+  Workers workers;
+  auto& running = workers.running();
+  const pid_t parent = ::getpid();
   size_t next = 0;
   std::fflush(nullptr);
   while (next < todo.size() || !running.empty()) {
     while (next < todo.size() && static_cast<int>(running.size()) < jobs) {
       const pid_t pid = fork();
-      if (pid < 0) throw Error("sweep: fork failed");
-      if (pid == 0) run_worker(ctx, todo[next], o);
-      running[pid] = todo[next++];
+      if (pid < 0)
+        throw Error(std::string("sweep: error: fork failed (") + std::strerror(errno) + ")");
+      if (pid == 0) run_worker(ctx, todo[next], o, parent, lock_fd);
+      running[pid] = {todo[next++], deadline_of(o)};
     }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
+    bool by_watchdog = false;
+    const pid_t pid = next_ended(workers, status, by_watchdog);
     if (pid < 0) break;
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const TrialSpec spec = it->second;
+    const TrialSpec spec = it->second.spec;
     running.erase(it);
+    const int write_error = write_failure(status);
+    if (write_error >= 0) {
+      // the disk is full (or gone): end every worker, then say so once
+      workers.stop_all();
+      throw Error(located(trial_path(o.out_dir, spec), 0,
+                          std::string("cannot write the trial record (") +
+                              std::strerror(write_error) +
+                              "); the sweep stopped its workers, --resume continues it"));
+    }
     const std::string path = trial_path(o.out_dir, spec);
+    if (by_watchdog) {
+      record_for_worker(ctx, spec, o.out_dir, Outcome::kTimeout,
+                        "the sweep's watchdog ended the worker after " +
+                            number_text(o.max_wall_s * 1.1 + 2.0) +
+                            " s of wall time (stopped or wedged); --resume reruns it",
+                        kWatchdogReason);
+      report.watchdog.push_back(spec.id());
+      progress.done(spec, Outcome::kTimeout);
+      continue;
+    }
     if (!fs::exists(path)) {
       // a worker stopped from outside (time limit, ctrl-c) leaves no record: resume reruns it
       if (!crashed(status)) {
@@ -365,8 +521,31 @@ SweepContext make_context(const Experiment& e) {
   return ctx;
 }
 
+bool is_symlink(const std::string& path) {
+  std::error_code ec;
+  return fs::is_symlink(fs::symlink_status(path, ec));
+}
+
+// the records stay inside the output directory: a symlinked trials/ is refused, and so is a
+// symlink on the default path out/NAME (a link given as --out is the user's choice)
+void check_no_links(const SweepOptions& o) {
+  if (!o.out_given) {
+    fs::path partial;
+    for (const auto& part : fs::path(o.out_dir)) {
+      partial /= part;
+      if (is_symlink(partial.string()))
+        throw Error(located(partial.string(), 0,
+                            "is a symbolic link; name it with --out to write through it"));
+    }
+  }
+  if (is_symlink(o.out_dir + "/trials"))
+    throw Error(located(o.out_dir + "/trials", 0,
+                        "is a symbolic link; the records must stay inside the output directory"));
+}
+
 // refuses a foreign or busy directory, then readies it; the lock lives as long as the result
 std::unique_ptr<DirLock> open_dir(const SweepContext& ctx, const SweepOptions& o) {
+  check_no_links(o);
   if (o.refuse_foreign) check_foreign(o.out_dir, ctx.hash);
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
@@ -384,7 +563,17 @@ SweepReport run_trials(const Experiment& e, const std::vector<TrialSpec>& specs,
                        const SweepOptions& o) {
   const SweepContext ctx = make_context(e);
   const auto lock = open_dir(ctx, o);
-  return run_pool(ctx, pending_trials(specs, o), o);
+  SweepReport report = run_pool(ctx, pending_trials(specs, o, ctx.hash), o, lock->fd());
+  report.hash = ctx.hash;
+  return report;
+}
+
+std::vector<TrialSpec> shard_of(const std::vector<TrialSpec>& specs, const Shard& shard) {
+  std::vector<TrialSpec> mine;
+  for (const auto& spec : specs) {
+    if (spec.index % shard.count == shard.index) mine.push_back(spec);
+  }
+  return mine;
 }
 
 SweepReport run_sweep(const Experiment& e, const SweepOptions& o) {

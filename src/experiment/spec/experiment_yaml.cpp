@@ -16,6 +16,8 @@ namespace amosclimb {
 namespace {
 
 constexpr int kMaxValues = 10000;  // values of one factor, cells of an experiment
+// values written out in one list (vary, choice): each is checked against the scenario
+constexpr size_t kMaxListed = 1000;
 
 // the scenario must accept these overrides; an error is reported at `node` in the experiment
 struct ScenarioProbe {
@@ -53,6 +55,9 @@ std::vector<std::string> read_values(const StrictMap& m, const YAML::Node& n,
   const std::string what = "'vary." + key + "'";
   std::vector<std::string> values;
   if (n.IsSequence()) {
+    if (n.size() > kMaxListed)
+      throw Error(m.location(n) + "error: " + what + " lists " + std::to_string(n.size()) +
+                  " values (at most " + std::to_string(kMaxListed) + "; use {from, to, step})");
     for (const auto& item : n) values.push_back(scalar_text(m, item, what));
   } else if (n.IsMap()) {
     StrictMap r(n, m.file(), "vary." + key);
@@ -74,11 +79,10 @@ std::vector<std::string> read_values(const StrictMap& m, const YAML::Node& n,
     throw Error(m.location(n) + "error: " + what + " must be a list or {from, to, step}");
   }
   if (values.empty()) throw Error(m.location(n) + "error: " + what + " must not be empty");
-  for (size_t i = 0; i < values.size(); ++i) {
-    for (size_t k = 0; k < i; ++k) {
-      if (values[i] == values[k])
-        throw Error(m.location(n) + "error: " + what + " lists '" + values[i] + "' twice");
-    }
+  std::set<std::string> seen;
+  for (const auto& v : values) {
+    if (!seen.insert(v).second)
+      throw Error(m.location(n) + "error: " + what + " lists '" + v + "' twice");
   }
   return values;
 }
@@ -193,7 +197,11 @@ Distribution read_distribution(const StrictMap& m, const YAML::Node& n, const st
     g.finish();
   } else {
     dist.kind = Distribution::Kind::kChoice;
-    for (const auto& c : d.list("choice")) dist.choices.push_back(scalar_text(m, c, path));
+    const auto listed = d.list("choice");
+    if (listed.size() > kMaxListed)
+      d.fail("choice", "lists " + std::to_string(listed.size()) + " values (at most " +
+                           std::to_string(kMaxListed) + ")");
+    for (const auto& c : listed) dist.choices.push_back(scalar_text(m, c, path));
     if (dist.choices.empty()) d.fail("choice", "must not be empty");
   }
   d.finish();
@@ -270,7 +278,8 @@ Randomization read_randomization(const StrictMap& top, const ScenarioProbe& prob
   }
   m.finish();
   for (const auto& k : r.keys) {
-    for (const auto& v : edge_values(k.dist))
+    const auto values = edge_values(k.dist);
+    for (const auto& v : std::set<std::string>(values.begin(), values.end()))
       probe.check({k.key + "=" + v}, top, here, "randomised '" + k.key + "'");
   }
   std::sort(r.keys.begin(), r.keys.end(),
@@ -353,6 +362,10 @@ void check_cells(const Experiment& e, const StrictMap& top) {
   for (const auto& c : expand_cells(e)) {
     if (!labels.insert(c.label).second)
       top.fail("vary", "gives two cells the same trial name '" + c.label + "'");
+    // ID_t00000.json.tmp.PID.XXXXXX must fit a file name of 255 bytes
+    if (c.label.size() > 200)
+      top.fail("vary",
+               "gives a trial name longer than 200 bytes ('" + c.label.substr(0, 40) + "...')");
   }
 }
 
@@ -366,6 +379,11 @@ Experiment load_experiment(const std::string& path, const CommandLineArgs& args)
   e.source = path;
   StrictMap top(root, path, "");
   e.name = top.text("name", std::filesystem::path(path).stem().string());
+  // the name becomes out/NAME: it must stay a name inside out/
+  if (const std::string why = output_name_problem(e.name); !why.empty()) {
+    if (top.has("name")) top.fail("name", why);
+    throw Error(located(path, 0, "the file name, the experiment's default name, " + why));
+  }
   const std::string scenario = top.text("scenario", "");
   if (scenario.empty()) top.fail("scenario", "is required");
   const auto base = std::filesystem::path(path).parent_path();
@@ -379,6 +397,8 @@ Experiment load_experiment(const std::string& path, const CommandLineArgs& args)
     e.overrides.push_back(n.Scalar());
   }
   ScenarioProbe probe{e, read_text_file(e.scenario, "scenario")};
+  // a scenario that is not yaml or not a mapping is its own error, not the 'set' list's
+  StrictMap(parse_yaml_text(probe.text, e.scenario), e.scenario, "");
   probe.check({}, top, top.has("set") ? top.raw("set") : root, "'set'");
   const size_t file_sets = e.overrides.size();
   e.overrides.insert(e.overrides.end(), args.sets.begin(), args.sets.end());

@@ -299,6 +299,8 @@ void read_outcome(StrictMap m, OutcomeConfig& o, double start_x) {
   o.flip_deg = m.positive("flip_deg", o.flip_deg);
   if (o.flip_deg > 89) m.fail("flip_deg", "must be below 90 deg");
   o.settle_s = m.non_negative("settle_s", o.settle_s);
+  // the outcome check holds settle_s / dt samples: 60 s at 0.1 ms is 4.8 MB
+  if (o.settle_s > 60) m.fail("settle_s", "must be at most 60 s");
   o.stuck_window_s = m.positive("stuck_window_s", o.stuck_window_s);
   o.stuck_progress_m = m.non_negative("stuck_progress_m", o.stuck_progress_m);
   o.foot_height_tolerance_m = m.positive("foot_height_tolerance_m", o.foot_height_tolerance_m);
@@ -324,6 +326,7 @@ Scenario parse_scenario_logged(const std::string& text, const std::string& path,
                                const std::vector<std::string>& overrides, KeyLog* log,
                                YAML::Node* effective) {
   YAML::Node root = parse_yaml_text(text, path);
+  StrictMap(root, path, "");  // a document that is not a mapping takes no --set
   apply_overrides(root, overrides);
   Scenario s;
   s.source = path;

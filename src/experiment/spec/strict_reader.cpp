@@ -265,6 +265,9 @@ void StrictMap::finish() {
   if (!node_ || !node_.IsMap()) return;
   for (const auto& kv : node_) {
     const std::string k = kv.first.Scalar();
+    // a known key given no value ("--set duration=") is not an unknown key
+    if (!used_.count(k) && known_.count(k))
+      throw Error(where(kv.first, k) + "error: '" + key_path(k) + "' has no value");
     if (!used_.count(k)) {
       throw Error(where(kv.first, k) + "error: unknown key '" + key_path(k) + "'" + suggestion(k));
     }
@@ -275,6 +278,9 @@ namespace {
 
 constexpr size_t kMaxYamlBytes = 1 << 20;  // a scenario or experiment is a few kilobytes
 constexpr int kMaxYamlDepth = 32;          // nesting levels of maps and lists
+// node visits of one walk: a file without aliases visits fewer nodes than it has bytes, an
+// alias bomb (441 bytes naming 10^9 nodes) stops here
+constexpr long kMaxYamlNodes = 100000;
 
 std::string mark_text(const std::string& path, const YAML::Mark& m) {
   return path + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) + ": ";
@@ -311,13 +317,17 @@ void check_nesting(const std::string& text, const std::string& path) {
                 "is never closed");
 }
 
-// yaml-cpp keeps the first of two equal keys silently: refuse them, and anything too deep
-void check_node(const YAML::Node& n, const std::string& path, int depth) {
+// yaml-cpp keeps the first of two equal keys silently: refuse them, anything too deep, and
+// aliases that expand past the node budget
+void check_node(const YAML::Node& n, const std::string& path, int depth, long& budget) {
   if (depth > kMaxYamlDepth)
     throw Error(mark_text(path, n.Mark()) + "error: nested deeper than " +
                 std::to_string(kMaxYamlDepth) + " levels");
+  if (--budget < 0)
+    throw Error(mark_text(path, n.Mark()) + "error: aliases expand to more than " +
+                std::to_string(kMaxYamlNodes) + " nodes (an alias bomb?)");
   if (n.IsSequence()) {
-    for (const auto& item : n) check_node(item, path, depth + 1);
+    for (const auto& item : n) check_node(item, path, depth + 1, budget);
   } else if (n.IsMap()) {
     std::set<std::string> keys;
     for (const auto& kv : n) {
@@ -326,7 +336,7 @@ void check_node(const YAML::Node& n, const std::string& path, int depth) {
       if (!keys.insert(kv.first.Scalar()).second)
         throw Error(mark_text(path, kv.first.Mark()) + "error: duplicate key '" +
                     kv.first.Scalar() + "'");
-      check_node(kv.second, path, depth + 1);
+      check_node(kv.second, path, depth + 1, budget);
     }
   }
 }
@@ -387,7 +397,8 @@ YAML::Node parse_yaml_text(const std::string& text, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw Error(mark_text(path, e.mark) + "error: " + e.msg);
   }
-  check_node(root, path, 0);
+  long budget = kMaxYamlNodes + static_cast<long>(text.size());
+  check_node(root, path, 0, budget);
   return root;
 }
 
@@ -413,6 +424,8 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides
     } catch (const YAML::Exception& e) {
       throw Error("--set " + o + ": error: " + e.msg);
     }
+    long budget = kMaxYamlNodes;
+    check_node(value, "--set " + o, 0, budget);
     std::vector<std::string> parts;
     std::stringstream ss(key);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);

@@ -1,0 +1,3 @@
+name: ../../x
+scenario: $SRC/scenarios/stand.yaml
+trials: 1

@@ -1,0 +1,2 @@
+scenario: /etc/passwd
+trials: 1

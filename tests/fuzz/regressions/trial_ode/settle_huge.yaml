@@ -1,0 +1,1 @@
+outcome: {settle_s: 1e7}
