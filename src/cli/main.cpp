@@ -25,8 +25,8 @@ std::string subcommand_list(CLI::App& app) {
 
 // a command's output that never reached its file (/dev/full, a closed pipe) fails the command
 int flushed(int code) {
+  // a failed write leaves errno set (a successful call never clears it): the first failure's
   std::cout.flush();
-  errno = 0;
   if (std::fflush(stdout) == 0 && !std::ferror(stdout) && std::cout.good()) return code;
   const int error = errno;
   std::cerr << "amosclimb: error: cannot write the standard output ("

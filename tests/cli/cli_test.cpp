@@ -1,7 +1,10 @@
 // the command line: model summary, run output, and one-line setup errors with exit code 2.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "test_paths.hpp"
 
@@ -146,6 +149,23 @@ TEST(CliRun, HeightMustBePositive) {
   const auto r = run_cli("run " + test::source_path("scenarios/step_13cm.yaml") + " --height -0.1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--height"), std::string::npos);
+}
+
+// output that never reaches its file is a failure, not an exit 0
+TEST(CliExitCodes, AFailedWriteToStandardOutputExitsTwo) {
+  for (const std::string& args : std::vector<std::string>{
+           "run " + test::source_path("scenarios/stand.yaml") + " --set duration=0.1 --json",
+           std::string("config --reference"), "model " + test::amos2_urdf() + " --json"}) {
+    const std::string cmd = std::string(AMOSCLIMB_BINARY) + " " + args + " >/dev/full 2>/dev/null";
+    const int status = std::system(cmd.c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << args;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << args;
+  }
+  const std::string err = test::temp_dir("full_stdout") + "/err.txt";
+  const std::string cmd = std::string(AMOSCLIMB_BINARY) + " config --reference >/dev/full 2>" + err;
+  EXPECT_NE(std::system(cmd.c_str()), 0);
+  EXPECT_EQ(test::read_file(err),
+            "amosclimb: error: cannot write the standard output (No space left on device)\n");
 }
 
 }  // namespace

@@ -318,6 +318,17 @@ TEST_F(SweepTest, ASymlinkedTrialsFolderIsRefused) {
   EXPECT_TRUE(fs::is_empty(path("elsewhere")));
 }
 
+// no success path needs a temporary directory: the plot's errors come through a pipe
+TEST_F(SweepTest, ASweepSucceedsWithoutTmpdir) {
+  const std::string e = write_experiment(small_experiment());
+  const std::string cmd = "TMPDIR=/nonexistent/tmp " + std::string(AMOSCLIMB_BINARY) + " sweep " +
+                          e + " --out " + path("out") + " --quiet --jobs 2 >/dev/null 2>" +
+                          path("err.txt");
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << test::read_file(path("err.txt"));
+  EXPECT_TRUE(fs::exists(path("out/summary.json")));
+}
+
 // a setup error inside a worker is the outcome 'error', never a physics failure, and is retried
 TEST_F(SweepTest, AnErrorInAWorkerIsItsOwnOutcomeAndRetriedOnResume) {
   const std::string e = write_experiment(small_experiment());

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace amosclimb::test {
@@ -17,8 +18,12 @@ std::string amos2_urdf() {
   return source_path("models/amos2/amos2.urdf");
 }
 
+// one checkout's tests never share a folder with another checkout's running at the same time
 std::string temp_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("amosclimb_test_" + name);
+  const std::string checkout =
+      std::to_string(std::hash<std::string>{}(AMOSCLIMB_SOURCE_DIR) % 100000);
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("amosclimb_test_" + checkout + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();
