@@ -275,7 +275,7 @@ TEST_F(SweepTest, ResumeMovesBadRecordsAsideAndRerunsThem) {
   test::write_file(trials + "h0.130_t000.json", edited);  // edited, checksum kept
   // another trial's record under this name
   test::write_file(trials + "h0.130_t001.json", test::read_file(trials + "h0.090_t001.json"));
-  const auto r = test::run_cli("sweep " + e + " --out " + out + " --quiet --resume --jobs 2");
+  const auto r = test::run_cli("sweep " + e + " --out " + out + " --resume --jobs 2");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("ran 3 trials"), std::string::npos) << r.err;
   EXPECT_EQ(test::read_file(out + "/summary.json"), original);
