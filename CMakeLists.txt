@@ -52,7 +52,7 @@ function(amosclimb_warnings target)
 endfunction()
 
 file(GLOB_RECURSE CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER CORE_SOURCES EXCLUDE REGEX "src/(cli|render)/")
+list(FILTER CORE_SOURCES EXCLUDE REGEX "src/(cli|render|sdk)/")
 # the second engine, when its debian package is there (libmujoco-dev)
 # (its cmake package names a qhull include folder debian does not ship: found by hand)
 find_path(MUJOCO_INCLUDE_DIR mujoco/mujoco.h)
@@ -74,7 +74,8 @@ target_compile_definitions(amosclimb_core PUBLIC AMOSCLIMB_VERSION="${PROJECT_VE
   PRIVATE dDOUBLE)
 target_link_libraries(amosclimb_core
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::ODE PkgConfig::TINYXML ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE PkgConfig::ODE PkgConfig::TINYXML ${urdfdom_LIBRARIES} yaml-cpp nlohmann_json::nlohmann_json
+          ${CMAKE_DL_LIBS})
 if(mujoco_FOUND)
   target_include_directories(amosclimb_core SYSTEM PRIVATE ${MUJOCO_INCLUDE_DIR})
   target_link_libraries(amosclimb_core PRIVATE ${MUJOCO_LIBRARY})
@@ -103,8 +104,55 @@ foreach(script ${AMOSCLIMB_PLOT_SCRIPTS})
   configure_file(${script} ${CMAKE_BINARY_DIR}/share/amosclimb/${script} COPYONLY)
 endforeach()
 install(TARGETS amosclimb RUNTIME DESTINATION bin)
+
+# the controller SDK: headers, libamosclimb_sdk.so, cmake package (amosclimb::sdk), pkg-config
+add_library(amosclimb_sdk SHARED src/sdk/sdk.cpp)
+add_library(amosclimb::sdk ALIAS amosclimb_sdk)
+set_target_properties(amosclimb_sdk PROPERTIES EXPORT_NAME sdk VERSION ${PROJECT_VERSION}
+                      SOVERSION 1 LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+target_include_directories(amosclimb_sdk PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/include>
+                           $<INSTALL_INTERFACE:include>)
+target_compile_features(amosclimb_sdk PUBLIC cxx_std_17)
+amosclimb_warnings(amosclimb_sdk)
+install(TARGETS amosclimb_sdk EXPORT amosclimbTargets LIBRARY DESTINATION lib)
+install(DIRECTORY include/amosclimb/sdk DESTINATION include/amosclimb)
+install(EXPORT amosclimbTargets NAMESPACE amosclimb:: DESTINATION lib/cmake/amosclimb)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/amosclimbConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/cmake/amosclimbConfig.cmake INSTALL_DESTINATION lib/cmake/amosclimb)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/cmake/amosclimbConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/cmake/amosclimbConfig.cmake
+        ${CMAKE_BINARY_DIR}/cmake/amosclimbConfigVersion.cmake DESTINATION lib/cmake/amosclimb)
+configure_file(cmake/amosclimb.pc.in ${CMAKE_BINARY_DIR}/amosclimb.pc @ONLY)
+install(FILES ${CMAKE_BINARY_DIR}/amosclimb.pc DESTINATION lib/pkgconfig)
+
+# what bare names resolve against (PREFIX/share/amosclimb; links to the sources in the build)
+foreach(data models scenarios experiments examples)
+  if(NOT EXISTS ${CMAKE_BINARY_DIR}/share/amosclimb/${data})
+    file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share/amosclimb)
+    file(CREATE_LINK ${CMAKE_SOURCE_DIR}/${data} ${CMAKE_BINARY_DIR}/share/amosclimb/${data}
+         SYMBOLIC)
+  endif()
+  install(DIRECTORY ${data} DESTINATION share/amosclimb)
+endforeach()
 install(TARGETS amosclimb_render LIBRARY DESTINATION lib/amosclimb)
 install(PROGRAMS ${AMOSCLIMB_PLOT_SCRIPTS} DESTINATION share/amosclimb/scripts)
+
+# python controllers and the python package (pybind11 from debian: python3-pybind11)
+option(AMOSCLIMB_PYTHON "build python controllers and the amosclimb python package" ON)
+if(AMOSCLIMB_PYTHON)
+  if(EXISTS /usr/bin/python3 AND NOT Python_EXECUTABLE)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG)
+endif()
+if(AMOSCLIMB_PYTHON AND pybind11_FOUND)
+  add_subdirectory(python)
+else()
+  message(STATUS "pybind11 not found: controller.type python is refused at run time")
+endif()
 
 if(AMOSCLIMB_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -25,6 +25,22 @@ foreach(folder model world sensors control experiment cli render terrain)
   amosclimb_test(${folder})
 endforeach()
 
+# controller plug-ins for the registry's tests (tests/data/controllers/test_plugin.cpp)
+foreach(mode 0 1 2 3 4 5)
+  add_library(test_plugin_${mode} MODULE ${CMAKE_CURRENT_SOURCE_DIR}/data/controllers/test_plugin.cpp)
+  target_compile_definitions(test_plugin_${mode} PRIVATE TEST_PLUGIN_MODE=${mode})
+  target_include_directories(test_plugin_${mode} PRIVATE ${CMAKE_SOURCE_DIR}/include)
+  set_target_properties(test_plugin_${mode} PROPERTIES PREFIX ""
+                        LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test_plugins)
+  amosclimb_warnings(test_plugin_${mode})
+  add_dependencies(test_cli test_plugin_${mode})
+endforeach()
+target_compile_definitions(test_cli PRIVATE
+                           AMOSCLIMB_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins")
+if(TARGET amosclimb_python)
+  add_dependencies(test_cli amosclimb_python)
+endif()
+
 # the slurm job array end to end on a throwaway one-node cluster; skipped without slurm/munge
 add_test(NAME slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:amosclimb>)
@@ -47,7 +63,15 @@ set_tests_properties(ci_sweep_regression_mujoco PROPERTIES TIMEOUT 600 RUN_SERIA
 add_test(NAME install_relocatable
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(install_relocatable PROPERTIES TIMEOUT 120)
+set_tests_properties(install_relocatable PROPERTIES TIMEOUT 300)
+
+# the python api (python/tests), with the package of this build
+if(TARGET _amosclimb)
+  add_test(NAME python_api COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+           ${CMAKE_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_api PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/lib/amosclimb/python;AMOSCLIMB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+endif()
 
 # benchmarks: built, never run by ctest (scripts/benchmark.sh and the README name them)
 add_executable(bench_results ${CMAKE_CURRENT_SOURCE_DIR}/bench/results_bench.cpp)
@@ -91,3 +115,8 @@ add_test(NAME docs_quickstart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/quickstart_test.sh ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:amosclimb>)
 set_tests_properties(docs_quickstart PROPERTIES TIMEOUT 300 LABELS docs)
+# "write your own controller": a plug-in and a python controller built, run and scored
+add_test(NAME docs_controllers
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/controllers_test.sh ${CMAKE_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR})
+set_tests_properties(docs_controllers PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS docs)

@@ -10,6 +10,7 @@
 #include "amosclimb/experiment/sweep.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
 #include "commands.hpp"
+#include "limit_search.hpp"
 #include "results_io.hpp"
 
 namespace amosclimb::cli {
@@ -95,6 +96,16 @@ void print_result(const LimitResult& r, const Experiment& e, double leg) {
     std::printf("  %-34s %5.1f %%\n", robot.c_str(), 100 * ratio);
 }
 
+}  // namespace
+
+LimitResult run_limit_search(const Experiment& e, const SweepOptions& o,
+                             const std::vector<double>& targets) {
+  LimitRunner runner(e, o);
+  return search_limit(e.limit, targets, std::ref(runner));
+}
+
+namespace {
+
 int limit(const LimitArgs& a) {
   const auto targets = parse_targets(a.targets);
   const Experiment e = load_experiment(a.experiment);
@@ -110,8 +121,7 @@ int limit(const LimitArgs& a) {
   o.progress = !a.quiet;
   const Scenario s = load_scenario(e.scenario, e.overrides);
   const double leg = mean_leg_length(load_urdf(s.robot.urdf));
-  LimitRunner runner(e, o);
-  const LimitResult r = search_limit(e.limit, targets, std::ref(runner));
+  const LimitResult r = run_limit_search(e, o, targets);
   write_atomically(o.out_dir + "/limit.json", limit_result_json(r, leg));
   Experiment by_height = e;  // the summary's cells are the heights the search visited
   by_height.factors = {Factor{kHeightKey, {}, {}, {}}};

@@ -16,5 +16,6 @@ Action add_render_command(CLI::App& app);
 Action add_compare_command(CLI::App& app);
 Action add_limit_command(CLI::App& app);
 Action add_config_command(CLI::App& app);
+Action add_bench_command(CLI::App& app);
 
 }  // namespace amosclimb::cli

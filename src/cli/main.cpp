@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   add(amosclimb::cli::add_check_command);
   add(amosclimb::cli::add_compare_command);
   add(amosclimb::cli::add_limit_command);
+  add(amosclimb::cli::add_bench_command);
   add(amosclimb::cli::add_render_command);
   app.add_subcommand("help", "list the commands");
   if (argc < 2) {

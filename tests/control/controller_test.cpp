@@ -28,8 +28,9 @@ std::vector<SensorFrame> recorded_sequence() {
 
 std::vector<MotorCommand> replay(const std::vector<SensorFrame>& seq) {
   auto c = make_controller(ControllerConfig{});
+  c->reset(1, sdk::Context{});
   std::vector<MotorCommand> out;
-  for (const auto& f : seq) out.push_back(c->step(f));
+  for (const auto& f : seq) out.push_back(MotorCommand{c->step(controller_frame(f))});
   return out;
 }
 
@@ -51,11 +52,11 @@ TEST(Controller, EchoRaisesTheBackbone) {
 
 TEST(Controller, TargetsStayFiniteAndSignalsMatchNames) {
   auto c = make_controller(ControllerConfig{});
-  std::vector<std::string> names;
-  c->signal_names(names);
+  c->reset(1, sdk::Context{});
+  const std::vector<std::string> names = c->signal_names();
   for (const auto& f : recorded_sequence()) {
-    const MotorCommand m = c->step(f);
-    for (double t : m.target) ASSERT_TRUE(std::isfinite(t));
+    const sdk::Targets m = c->step(controller_frame(f));
+    for (double t : m) ASSERT_TRUE(std::isfinite(t));
   }
   std::vector<double> values;
   c->signal_values(values);
@@ -64,11 +65,12 @@ TEST(Controller, TargetsStayFiniteAndSignalsMatchNames) {
 
 TEST(Controller, StandHoldsTheStancePosture) {
   ControllerConfig cfg;
-  cfg.type = ControllerType::kStand;
+  cfg.type = "stand";
   auto c = make_controller(cfg);
-  const MotorCommand m = c->step(SensorFrame{});
+  c->reset(1, sdk::Context{});
+  const sdk::Targets m = c->step(sdk::Frame{});
   const MotorCommand p = stance_posture(cfg.motors);
-  for (int j = 0; j < kJoints; ++j) EXPECT_EQ(m.target[j], p.target[j]);
+  for (int j = 0; j < kJoints; ++j) EXPECT_EQ(m[j], p.target[j]);
   EXPECT_NEAR(p.target[joint_id(kR1, kCTr)] * 180 / M_PI, 30.0, 1e-9);
 }
 

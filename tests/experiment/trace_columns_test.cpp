@@ -14,12 +14,13 @@ struct TraceRow : ::testing::Test {
   void SetUp() override {
     world = test::standing_world();
     controller = make_controller(ControllerConfig{});
+    controller->reset(1, sdk::Context{});
     sensors = std::make_unique<SensorSuite>(test::amos2(), SensorsConfig{}, 1);
     frame = sensors->read(*world);
-    command = controller->step(frame);
+    command.target = controller->step(controller_frame(frame));
   }
   std::unique_ptr<World> world;
-  std::unique_ptr<Controller> controller;
+  std::unique_ptr<sdk::Controller> controller;
   std::unique_ptr<SensorSuite> sensors;
   SensorFrame frame;
   MotorCommand command;

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # relocatable install: install into a prefix, move the prefix, hide nothing but compile in no
-# build or source path; then run a sweep (with its plot) and a render from the moved prefix.
+# build or source path; then run a sweep (with its plot) and a render from the moved prefix,
+# build the controller example out of tree against it and sweep both controller examples.
 # usage: install_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$(realpath "$1")
@@ -35,4 +36,35 @@ env -u AMOSCLIMB_RENDER_MODULE "$bin" render "$src/scenarios/stand.yaml" --out f
   --size 160x120 --set duration=0.3 >render.log
 n=$(ls frames/*.png | wc -l)
 ((n == 3)) || { echo "install_test: $n frames, expected 3"; cat render.log; exit 1; }
-echo "install_test: ok (sweep, plot and $n frames from a moved prefix)"
+
+# the controller sdk from the moved prefix: the c++ example built out of tree with
+# find_package only, then both examples through `sweep` for a 9 cm trial, by bare names
+share=$work/moved/share/amosclimb
+test -f "$work/moved/include/amosclimb/sdk/controller.h"
+test -f "$work/moved/lib/cmake/amosclimb/amosclimbConfig.cmake"
+PKG_CONFIG_PATH=$work/moved/lib/pkgconfig pkg-config --cflags amosclimb | grep -q -F "$work/moved/lib/pkgconfig/../../include"
+test -f "$share/scenarios/step_09cm.yaml" && test -f "$share/models/amos2/amos2.urdf"
+cp -r "$share/examples/controllers/cpp" "$work/plugin_src"
+cmake -S "$work/plugin_src" -B "$work/plugin_build" -DCMAKE_PREFIX_PATH="$work/moved" \
+  -DCMAKE_BUILD_TYPE=Release >plugin_cmake.log 2>&1 || { cat plugin_cmake.log; exit 1; }
+cmake --build "$work/plugin_build" >plugin_build.log 2>&1 || { cat plugin_build.log; exit 1; }
+plugin=$work/plugin_build/librear_up_wave.so
+test -f "$plugin"
+for sets in "controller.type=plugin, controller.plugin=$plugin" \
+            "controller.type=python, 'controller.python=$share/examples/controllers/rear_up_wave.py:RearUpWave'"; do
+  cat >"$work/c.yaml" <<YAML
+scenario: step_09cm
+heights: [0.09]
+trials: 1
+set: [duration=2, $sets]
+YAML
+  rm -rf c
+  env -u AMOSCLIMB_DATA_DIR -u AMOSCLIMB_PYTHON_MODULE "$bin" sweep "$work/c.yaml" --out c \
+    --quiet --jobs 1 >c.log 2>&1 || { echo "install_test: sweep with $sets failed"; cat c.log; exit 1; }
+  grep -q '"timeout": 1' c/summary.json || { echo "install_test: $sets"; cat c/summary.json; exit 1; }
+done
+# bare names from another directory
+(cd / && "$bin" run step_09cm --set duration=0.2 >/dev/null)
+(cd / && "$bin" sweep paper_sweep --count >/dev/null)
+echo "install_test: ok (sweep, plot and $n frames from a moved prefix; the sdk example built" \
+  "out of tree with find_package; plug-in and python controller swept at 9 cm)"

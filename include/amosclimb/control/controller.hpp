@@ -1,5 +1,7 @@
 #pragma once
-// the controller interface and the two controllers: stand, and reactive climbing control.
+// controllers by name: every controller, the paper's included, is an sdk::Controller made by
+// the registry from controller.type (reactive, stand, open_loop_wave, plugin, python).
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,15 +12,19 @@
 #include "amosclimb/control/motor_mapping.hpp"
 #include "amosclimb/control/signals.hpp"
 #include "amosclimb/control/us_preprocessing.hpp"
+#include "amosclimb/sdk/controller.hpp"
 
 namespace amosclimb {
 
-enum class ControllerType { kStand, kClimbing };
-
 struct ControllerConfig {
-  ControllerType type = ControllerType::kClimbing;
+  std::string type = "reactive";  // a registered name (registered_controllers())
+  std::string plugin;             // type plugin: path of the shared library
+  std::string python;             // type python: "module:Class" or "path/file.py:Class"
+  std::vector<double> params;     // controller.params, in the controller's declared order
+  std::string state_dir;          // kept across trials for learning controllers; "" none
   double rate_hz = 20.0;  // control loop rate [Hz]
   int latency_steps = 0;  // control steps between a sensor reading and its command acting
+  // the paper's controller (type reactive) and the posture every trial starts from
   LocomotionConfig nlc;
   UsPreprocessingConfig us_preprocessing;
   BjcConfig bjc;
@@ -27,16 +33,30 @@ struct ControllerConfig {
   MotorMappingConfig motors;
 };
 
-class Controller {
- public:
-  virtual ~Controller() = default;
-  virtual MotorCommand step(const SensorFrame& sensors) = 0;
-  // names and current values of the internal signals, for traces (same order)
-  virtual void signal_names(std::vector<std::string>& names) const = 0;
-  virtual void signal_values(std::vector<double>& values) const = 0;
+struct RegisteredController {
+  std::string name;
+  std::string meaning;
 };
+// every name controller.type accepts (aliases not listed)
+std::vector<RegisteredController> registered_controllers();
+// the registered name of a type ("climbing" is the old name of "reactive"); "" if unknown
+std::string canonical_controller(const std::string& type);
 
-std::unique_ptr<Controller> make_controller(const ControllerConfig& config);
+// the parameters a controller declares; loads a plug-in or imports a python class to ask it,
+// throwing amosclimb::Error with the reason when that fails
+std::vector<sdk::ParamSpec> controller_params(const ControllerConfig& config);
+std::unique_ptr<sdk::Controller> make_controller(const ControllerConfig& config);
+// type "external": a controller the embedding program makes (the python package's
+// step-by-step trial); not a name a scenario file can choose
+void set_external_controller(std::function<std::unique_ptr<sdk::Controller>()> make);
+// the paper's controller and the posture-holding one, made directly (tests, the registry)
+std::unique_ptr<sdk::Controller> make_reactive_controller(const ControllerConfig& config);
+std::unique_ptr<sdk::Controller> make_stand_controller(const ControllerConfig& config);
+std::unique_ptr<sdk::Controller> make_open_loop_wave(const ControllerConfig& config);
+std::vector<sdk::ParamSpec> open_loop_wave_params();
+
+// the readings a controller sees of a sensor frame (no foot forces: the robot has switches)
+sdk::Frame controller_frame(const SensorFrame& sensors);
 // the posture a controller starts from (stance signals through the motor mapping)
 MotorCommand stance_posture(const MotorMappingConfig& motors);
 

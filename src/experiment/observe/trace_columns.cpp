@@ -106,15 +106,15 @@ const std::vector<TraceColumn>& state_columns() {
   return columns;
 }
 
-std::vector<std::string> trace_names(const Controller& controller) {
+std::vector<std::string> trace_names(const sdk::Controller& controller) {
   std::vector<std::string> names;
   for (const TraceColumn& c : sensor_columns()) names.push_back(c.name);
-  controller.signal_names(names);
+  for (const std::string& n : controller.signal_names()) names.push_back(n);
   for (const TraceColumn& c : state_columns()) names.push_back(c.name);
   return names;
 }
 
-void trace_values(const TraceInputs& in, const Controller& controller, std::vector<double>& row) {
+void trace_values(const TraceInputs& in, const sdk::Controller& controller, std::vector<double>& row) {
   row.clear();
   for (const TraceColumn& c : sensor_columns()) row.push_back(c.value(in));
   controller.signal_values(row);

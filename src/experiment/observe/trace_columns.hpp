@@ -30,7 +30,7 @@ const std::vector<TraceColumn>& state_columns();
 
 // the header row, and one value row (reusing its storage); the controller's signals sit
 // between the two tables
-std::vector<std::string> trace_names(const Controller& controller);
-void trace_values(const TraceInputs& in, const Controller& controller, std::vector<double>& row);
+std::vector<std::string> trace_names(const sdk::Controller& controller);
+void trace_values(const TraceInputs& in, const sdk::Controller& controller, std::vector<double>& row);
 
 }  // namespace amosclimb

@@ -59,6 +59,44 @@ void to_model_order(const MotorCommand& cmd, const RobotLayout& layout,
   for (int id = 0; id < kJoints; ++id) targets[layout.joints[id]] = cmd.target[id];
 }
 
+// what the controller is told at reset: its rate, the urdf's joint limits, its parameters
+sdk::Context controller_context(const RobotModel& model, const RobotLayout& layout,
+                                const ControllerConfig& c) {
+  sdk::Context ctx;
+  ctx.control_rate_hz = c.rate_hz;
+  for (int id = 0; id < kJoints; ++id) {
+    ctx.joint_lower[id] = model.joints[layout.joints[id]].lower;
+    ctx.joint_upper[id] = model.joints[layout.joints[id]].upper;
+  }
+  ctx.params = c.params;
+  ctx.state_dir = c.state_dir;
+  return ctx;
+}
+
+std::string one_line(std::string text) {
+  for (char& ch : text) {
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
+// one controller step: "" when its targets are usable, else why not (the trial's error)
+std::string step_controller(sdk::Controller& c, const ControllerConfig& config,
+                            const SensorFrame& f, MotorCommand& cmd) {
+  const std::string who = "controller '" + config.type + "' at " + std::to_string(f.time) + " s: ";
+  try {
+    cmd.target = c.step(controller_frame(f));
+  } catch (const std::exception& e) {
+    return who + one_line(e.what());
+  }
+  for (int id = 0; id < kJoints; ++id) {
+    if (!std::isfinite(cmd.target[id]))
+      return who + "target " + joint_name(id) + " is " + std::to_string(cmd.target[id]);
+  }
+  return "";
+}
+
 // frame k is due at simulated time k * interval; a full-length trial gets exactly
 // round(duration / interval) frames, a shorter one those due by its end
 struct FrameClock {
@@ -89,6 +127,12 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   SensorSuite sensors(model, scenario.sensors, seed);
   const RobotLayout& layout = sensors.layout();
   auto controller = make_controller(scenario.controller);
+  std::string controller_error;
+  try {
+    controller->reset(seed, controller_context(model, layout, scenario.controller));
+  } catch (const std::exception& e) {
+    controller_error = "controller '" + scenario.controller.type + "' reset: " + one_line(e.what());
+  }
   const auto angles = start_angles(model, layout, stance_posture(scenario.controller.motors));
   const TerrainGeometry terrain = scenario_terrain(scenario);
   Pose base{Vec3(scenario.robot.x, scenario.robot.y, 0.0),
@@ -113,7 +157,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   using clock = std::chrono::steady_clock;
   double sensors_s = 0.0, controller_s = 0.0, observer_s = 0.0;
   bool out_of_wall_time = false;
-  for (; step < total && !obs.decided(); ++step) {
+  for (; step < total && !obs.decided() && controller_error.empty(); ++step) {
     if (step % every == 0) {
       if (hooks.max_wall_s > 0 &&
           std::chrono::duration<double>(clock::now() - wall_start).count() > hooks.max_wall_s) {
@@ -123,7 +167,9 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       const auto t0 = clock::now();
       const SensorFrame f = sensors.read(world);
       const auto t1 = clock::now();
-      const MotorCommand cmd = controller->step(f);
+      MotorCommand cmd;
+      controller_error = step_controller(*controller, scenario.controller, f, cmd);
+      if (!controller_error.empty()) break;
       const size_t slot = control_step++ % pending.size();
       to_model_order(cmd, layout, pending[slot]);
       world.set_targets(pending[(slot + 1) % pending.size()]);
@@ -147,6 +193,10 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
   }
   frames.emit_due(world, step == total);
   TrialResult r = obs.finish(world);
+  if (!controller_error.empty()) {
+    r.outcome = Outcome::kError;
+    r.message = controller_error;
+  }
   if (out_of_wall_time) {
     r.outcome = Outcome::kTimeout;
     r.message = "wall-clock guard: stopped after " + seconds_text(hooks.max_wall_s) +

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "amosclimb/core/error.hpp"
+#include "amosclimb/experiment/shipped.hpp"
 #include "amosclimb/core/file_text.hpp"
 #include "amosclimb/experiment/experiment.hpp"
 #include "strict_reader.hpp"
@@ -371,7 +372,8 @@ void check_cells(const Experiment& e, const StrictMap& top) {
 
 }  // namespace
 
-Experiment load_experiment(const std::string& path, const CommandLineArgs& args) {
+Experiment load_experiment(const std::string& name, const CommandLineArgs& args) {
+  const std::string path = shipped_path(name, "experiments");
   if (!std::filesystem::exists(path))
     throw Error(located(path, 0, "cannot open the experiment file"));
   const YAML::Node root = load_yaml_file(path);
@@ -387,8 +389,10 @@ Experiment load_experiment(const std::string& path, const CommandLineArgs& args)
   const std::string scenario = top.text("scenario", "");
   if (scenario.empty()) top.fail("scenario", "is required");
   const auto base = std::filesystem::path(path).parent_path();
-  e.scenario = (base / scenario).lexically_normal().string();
-  check_readable(top, "scenario", e.scenario);
+  // beside the experiment, else a shipped scenario's bare name (scenario: step_13cm)
+  const std::string beside = (base / scenario).lexically_normal().string();
+  e.scenario = std::filesystem::exists(beside) ? beside : shipped_path(scenario, "scenarios");
+  check_readable(top, "scenario", std::filesystem::exists(e.scenario) ? e.scenario : beside);
   e.trials = top.integer("trials", e.trials);
   if (e.trials < 1 || e.trials > 100000) top.fail("trials", "must be 1..100000");
   e.seed = top.uint64("seed", e.seed);

@@ -8,6 +8,8 @@
 
 #include "amosclimb/core/error.hpp"
 #include "amosclimb/experiment/scenario.hpp"
+#include "amosclimb/experiment/shipped.hpp"
+#include "controller_yaml.hpp"
 #include "strict_reader.hpp"
 #include "terrain_yaml.hpp"
 
@@ -199,9 +201,7 @@ Gait parse_gait(const std::string& g) {
 }
 
 void read_controller(StrictMap m, ControllerConfig& c) {
-  c.type = m.choice("type", "climbing", {"stand", "climbing"}) == "stand"
-               ? ControllerType::kStand
-               : ControllerType::kClimbing;
+  read_controller_choice(m, c);
   c.rate_hz = m.positive("rate_hz", c.rate_hz);
   if (c.rate_hz < 1 || c.rate_hz > 1000) m.fail("rate_hz", "must be 1..1000 Hz");
   const auto nlc =
@@ -313,7 +313,8 @@ void read_outcome(StrictMap m, OutcomeConfig& o, double start_x) {
 
 }  // namespace
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+Scenario load_scenario(const std::string& name, const std::vector<std::string>& overrides) {
+  const std::string path = shipped_path(name, "scenarios");
   return parse_scenario(read_text_file(path, "scenario"), path, overrides);
 }
 

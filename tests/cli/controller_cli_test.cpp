@@ -1,0 +1,171 @@
+// controllers by name through the command line: the registry's setup errors (one line,
+// exit 2, before any trial), and misbehaving controllers recorded as trial outcomes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "test_paths.hpp"
+
+namespace amosclimb {
+namespace {
+
+using test::run_cli;
+
+const std::string kStep = test::source_path("scenarios/step_09cm.yaml");
+const std::string kFlat = test::source_path("scenarios/walk_flat.yaml");
+const std::string kPy = test::source_path("tests/data/controllers/test_controllers.py");
+
+std::string plugin(int mode) {
+  return std::string(AMOSCLIMB_TEST_PLUGIN_DIR) + "/test_plugin_" + std::to_string(mode) + ".so";
+}
+
+// a short run of the 9 cm step with the given settings
+test::CommandResult short_run(const std::string& sets) {
+  return run_cli("run " + kStep + " --set duration=0.5 " + sets + " --json");
+}
+
+TEST(ControllerCli, UnknownNameIsOneLineExitTwo) {
+  const auto r = short_run("--set controller.type=reactiv");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err,
+            "--set controller.type=reactiv: error: 'controller.type' must be one of reactive, "
+            "stand, open_loop_wave, plugin, python, climbing (got 'reactiv')\n");
+}
+
+TEST(ControllerCli, ClimbingIsTheOldNameOfReactive) {
+  const auto a = short_run("--set controller.type=climbing");
+  const auto b = short_run("--set controller.type=reactive");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  // every line but the wall-clock ones (profile, real-time factor, wall time)
+  const auto physics = [](const std::string& s) {
+    std::string kept;
+    size_t start = 0;
+    for (size_t end; (end = s.find('\n', start)) != std::string::npos; start = end + 1) {
+      const std::string line = s.substr(start, end - start);
+      if (line.find("real_time_factor") == std::string::npos &&
+          line.find("wall_time") == std::string::npos && line.find("e-0") == std::string::npos)
+        kept += line + "\n";
+    }
+    return kept.substr(0, kept.find("\"profile_s\"")) + kept.substr(kept.find("\"reason\""));
+  };
+  EXPECT_EQ(physics(a.out), physics(b.out));
+}
+
+TEST(ControllerCli, PluginRunsAndItsParamsAreChecked) {
+  const auto ok = short_run("--set controller.type=plugin --set controller.plugin=" + plugin(0) +
+                            " --set controller.params.gain=2");
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_NE(ok.out.find("\"outcome\": \"timeout\""), std::string::npos) << ok.out;  // ran out
+  const auto typo = short_run("--set controller.type=plugin --set controller.plugin=" +
+                              plugin(0) + " --set controller.params.gian=2");
+  EXPECT_EQ(typo.exit_code, 2);
+  EXPECT_EQ(typo.err,
+            "--set controller.params.gian=2: error: unknown key 'controller.params.gian' (did you "
+            "mean 'controller.params.gain'?)\n");
+  const auto range = short_run("--set controller.type=plugin --set controller.plugin=" +
+                               plugin(0) + " --set controller.params.gain=20");
+  EXPECT_EQ(range.exit_code, 2);
+  EXPECT_NE(range.err.find("'controller.params.gain' must be in [0, 10] - (got 20)"),
+            std::string::npos)
+      << range.err;
+}
+
+TEST(ControllerCli, BrokenPluginsAreRefusedBeforeAnyTrial) {
+  const struct {
+    std::string path, says;
+  } cases[] = {
+      {"/nonexistent/libmine.so", "cannot load the controller plug-in: /nonexistent/libmine.so"},
+      {plugin(4), "is built for controller ABI version 2, this amosclimb has version 1"},
+      {plugin(5), "has no entry point amosclimb_controller_entry"},
+  };
+  for (const auto& c : cases) {
+    const auto r = short_run("--set controller.type=plugin --set controller.plugin=" + c.path);
+    EXPECT_EQ(r.exit_code, 2) << c.path;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;  // one line
+    EXPECT_NE(r.err.find("--set controller.plugin=" + c.path + ": error: 'controller.plugin' "),
+              std::string::npos)
+        << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+  }
+}
+
+TEST(ControllerCli, UnimportablePythonIsRefusedBeforeAnyTrial) {
+  const struct {
+    std::string spec, says;
+  } cases[] = {
+      {"no_such_module_xyz:C", "cannot import 'no_such_module_xyz:C': ModuleNotFoundError"},
+      {kPy + ":Missing", "has no class Missing"},
+      {kPy + ":NoStep", "NoStep has no method step()"},
+      {"justamodule", "is not module:Class"},
+  };
+  for (const auto& c : cases) {
+    const auto r = short_run("--set controller.type=python --set controller.python=" + c.spec);
+    EXPECT_EQ(r.exit_code, 2) << c.spec;
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << r.err;
+  }
+}
+
+TEST(ControllerCli, MisbehavingControllersEndTheirTrialAsErrors) {
+  const struct {
+    std::string sets, says;
+  } cases[] = {
+      {"controller.type=plugin --set controller.plugin=" + plugin(1),
+       "controller 'plugin' at 0.200000 s: plug-in 'hold' step: the test plug-in gave up"},
+      {"controller.type=plugin --set controller.plugin=" + plugin(2),
+       "controller 'plugin' at 0.200000 s: target R2_FTi is nan"},
+      {"controller.type=plugin --set controller.plugin=" + plugin(3),
+       "plug-in 'short' returned 18 joint targets, expected 19"},
+      {"controller.type=python --set controller.python=" + kPy + ":Throws",
+       "ValueError: the test controller gave up"},
+      {"controller.type=python --set controller.python=" + kPy + ":ReturnsNan",
+       "target R2_TC is nan"},
+      {"controller.type=python --set controller.python=" + kPy + ":ReturnsEighteen",
+       "step returned 18 joint targets, expected 19"},
+  };
+  for (const auto& c : cases) {
+    const auto r = short_run("--set " + c.sets);
+    ASSERT_EQ(r.exit_code, 0) << c.sets << ": " << r.err;
+    EXPECT_NE(r.out.find("\"outcome\": \"error\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(c.says), std::string::npos) << c.sets << "\n" << r.out;
+  }
+}
+
+// a sweep goes on past a failing controller, --resume retries only the failed trials, and a
+// controller that never returns is ended by the wall-clock guard as a timeout
+TEST(ControllerCli, SweepRecordsErrorsAndTimeoutsAndResumeRetriesErrors) {
+  const std::string dir = test::temp_dir("controller_sweep");
+  const auto variant = [](const char* name, const std::string& cls) {
+    return std::string("    - {name: ") + name + ", set: ['controller.python=" + kPy + ":" + cls +
+           "']}\n";
+  };
+  test::write_file(dir + "/e.yaml", "scenario: " + kFlat +
+                                        "\ntrials: 1\nset: [duration=0.6, "
+                                        "controller.type=python, 'controller.python=" + kPy +
+                                        ":Hold']\nvary:\n  variant:\n" + variant("hold", "Hold") +
+                                        variant("throws", "Throws") + variant("hangs", "Hangs"));
+  const auto r = run_cli("sweep " + dir + "/e.yaml --out " + dir + "/out --quiet --jobs 2 "
+                         "--max-wall 1");
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // one trial could not run
+  EXPECT_NE(r.err.find("1 trials could not run"), std::string::npos) << r.err;
+  const std::string summary = test::read_file(dir + "/out/summary.json");
+  EXPECT_NE(summary.find("\"timeout\": 1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"error\": 1"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("\"completed\": 1"), std::string::npos) << summary;
+  std::string hold_record;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/out/trials")) {
+    const std::string text = test::read_file(e.path());
+    if (text.find("\"completed\"") != std::string::npos) hold_record = e.path();
+  }
+  ASSERT_FALSE(hold_record.empty());
+  const auto before = std::filesystem::last_write_time(hold_record);
+  const auto again = run_cli("sweep " + dir + "/e.yaml --out " + dir + "/out --quiet --resume "
+                             "--max-wall 1");
+  // only the error is retried (and fails again); the other records stand
+  EXPECT_NE(again.err.find("1 trials could not run"), std::string::npos) << again.err;
+  EXPECT_NE(again.err.find("throws_t000"), std::string::npos) << again.err;
+  EXPECT_EQ(std::filesystem::last_write_time(hold_record), before);
+}
+
+}  // namespace
+}  // namespace amosclimb

@@ -1,0 +1,48 @@
+"""python controllers for the registry's tests: one well-behaved, the others misbehaving."""
+import math
+import time
+
+
+class Hold:
+    """holds the joint angles it reads"""
+    params = {"gain": (1.0, 0.0, 10.0, "-", "a number the tests set")}
+
+    def reset(self, seed, context):
+        self.gain = context.params["gain"]
+        assert context.control_rate_hz == 20.0
+        assert len(context.joint_lower) == 19
+
+    def step(self, frame):
+        return list(frame.joint_angle)
+
+
+class Throws(Hold):
+    def step(self, frame):
+        if frame.time_s > 0.2:
+            raise ValueError("the test controller gave up")
+        return list(frame.joint_angle)
+
+
+class ReturnsNan(Hold):
+    def step(self, frame):
+        t = list(frame.joint_angle)
+        if frame.time_s > 0.2:
+            t[3] = math.nan
+        return t
+
+
+class ReturnsEighteen(Hold):
+    def step(self, frame):
+        return list(frame.joint_angle)[:18]
+
+
+class Hangs(Hold):
+    def step(self, frame):
+        while frame.time_s > 0.2:
+            time.sleep(0.01)
+        return list(frame.joint_angle)
+
+
+class NoStep:
+    def reset(self, seed, context):
+        pass
