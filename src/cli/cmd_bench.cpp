@@ -57,7 +57,7 @@ Experiment bench_experiment(const std::string& name, const BenchArgs& a, const T
     args.trials = task->quick_trials;
     args.heights = task->quick_heights;
   }
-  Experiment e = load_experiment(shipped_path(name, "experiments"), args);
+  Experiment e = load_experiment(data_dir() + "/experiments/" + name + ".yaml", args);
   if (a.quick && !task) {
     e.limit.batch = 10;
     e.limit.min_trials = 10;
@@ -105,9 +105,14 @@ json task_rows(const Task& t, const SweepSummary& s, const json& ref) {
   return rows;
 }
 
-json limit_json(const LimitResult& r, double leg) {
-  json j{{"trials", r.trials}, {"note", r.note}};
+// h50 and h95 where the fit puts them inside the searched range; outside it (a controller
+// that climbs nothing or everything there) the estimate is left out, the counts say why
+json limit_json(const LimitResult& r, const LimitConfig& range, double leg) {
+  int successes = 0;
+  for (const auto& c : r.counts) successes += c.successes;
+  json j{{"trials", r.trials}, {"successes", successes}, {"note", r.note}};
   for (const auto& est : r.estimates) {
+    if (!(est.height_m >= range.lo_m && est.height_m <= range.hi_m)) continue;
     const std::string key = "h" + number_text(100 * est.target);
     j[key] = {{"height_m", est.height_m},
               {"interval_m", {est.interval.lo, est.interval.hi}},
@@ -150,11 +155,12 @@ std::string markdown(const json& card) {
           " | " + (ref.is_null() ? "-" : fixed(ref["fisher_p"], "%.3g")) + " |\n";
   }
   const json& lim = card["limit"];
-  md += "\nlimit (" + std::to_string(lim["trials"].get<int>()) + " trials, " +
+  md += "\nlimit (" + std::to_string(lim["successes"].get<int>()) + " of " +
+        std::to_string(lim["trials"].get<int>()) + " trials climbed, " +
         lim["note"].get<std::string>() + "):";
   for (const char* key : {"h50", "h95"}) {
     if (!lim.contains(key)) {
-      md += std::string(" ") + key + " not found;";
+      md += std::string(" ") + key + " not within the searched heights;";
       continue;
     }
     const auto& h = lim[key];
@@ -199,7 +205,7 @@ int bench(const BenchArgs& a) {
     for (auto& row : task_rows(tasks()[i], s, ref)) card["tasks"].push_back(row);
   }
   const LimitResult lim = run_limit_search(limit_e, options(a, "limit"), {0.5, 0.95});
-  card["limit"] = limit_json(lim, mean_leg_length(load_urdf(probe.robot.urdf)));
+  card["limit"] = limit_json(lim, limit_e.limit, mean_leg_length(load_urdf(probe.robot.urdf)));
   if (ref.contains("limit")) card["reference_limit"] = ref["limit"];
   card["wall_time_s"] =
       std::round(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

@@ -146,25 +146,21 @@ TEST(ControllerCli, SweepRecordsErrorsAndTimeoutsAndResumeRetriesErrors) {
                                         variant("throws", "Throws") + variant("hangs", "Hangs"));
   const auto r = run_cli("sweep " + dir + "/e.yaml --out " + dir + "/out --quiet --jobs 2 "
                          "--max-wall 1");
-  EXPECT_EQ(r.exit_code, 1) << r.err;  // one trial could not run
-  EXPECT_NE(r.err.find("1 trials could not run"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 1) << r.err;  // one error, one hang
+  EXPECT_NE(r.err.find("hangs_t000"), std::string::npos) << r.err;
   const std::string summary = test::read_file(dir + "/out/summary.json");
   EXPECT_NE(summary.find("\"timeout\": 1"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"error\": 1"), std::string::npos) << summary;
   EXPECT_NE(summary.find("\"completed\": 1"), std::string::npos) << summary;
-  std::string hold_record;
-  for (const auto& e : std::filesystem::directory_iterator(dir + "/out/trials")) {
-    const std::string text = test::read_file(e.path());
-    if (text.find("\"completed\"") != std::string::npos) hold_record = e.path();
-  }
-  ASSERT_FALSE(hold_record.empty());
-  const auto before = std::filesystem::last_write_time(hold_record);
-  const auto again = run_cli("sweep " + dir + "/e.yaml --out " + dir + "/out --quiet --resume "
-                             "--max-wall 1");
-  // only the error is retried (and fails again); the other records stand
-  EXPECT_NE(again.err.find("1 trials could not run"), std::string::npos) << again.err;
-  EXPECT_NE(again.err.find("throws_t000"), std::string::npos) << again.err;
-  EXPECT_EQ(std::filesystem::last_write_time(hold_record), before);
+  const std::string trials = dir + "/out/trials/";
+  EXPECT_NE(test::read_file(trials + "throws_t000.json").find("ValueError: the test controller gave up"),
+            std::string::npos);
+  const auto hold = std::filesystem::last_write_time(trials + "hold_t000.json");
+  const auto throws = std::filesystem::last_write_time(trials + "throws_t000.json");
+  run_cli("sweep " + dir + "/e.yaml --out " + dir + "/out --quiet --resume --max-wall 1");
+  // the error is retried, the completed trial's record stands
+  EXPECT_EQ(std::filesystem::last_write_time(trials + "hold_t000.json"), hold);
+  EXPECT_NE(std::filesystem::last_write_time(trials + "throws_t000.json"), throws);
 }
 
 }  // namespace
