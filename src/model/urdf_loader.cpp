@@ -250,6 +250,9 @@ JointElement read_joint(const Source& src, const TiXmlElement* e) {
   j.joint.origin = origin_of(src, e);
   const TiXmlElement* axis = e->FirstChildElement("axis");
   const Vec3 a = axis ? attr_vec3(src, axis, "xyz", Vec3::UnitX()) : Vec3::UnitX();
+  // a direction: 1e308 would overflow its norm
+  in_range(src, axis, "the largest axis component of " + owner, a.cwiseAbs().maxCoeff(), 0.0, 1e3,
+           "");
   if (a.norm() < 1e-9) src.fail(axis, owner + " has a zero axis");
   j.joint.axis = a.normalized();
   const TiXmlElement* limit = child(src, e, "limit", owner);
@@ -376,10 +379,11 @@ Sensor read_sensor(const Source& src, const TiXmlElement* e, const RobotModel& m
   if (!link) src.fail(parent, "sensor '" + s.name + "' needs <parent link=...>");
   s.link = model.link_index(link);
   if (s.link < 0) src.fail(parent, "sensor '" + s.name + "' names unknown link '" + link + "'");
+  // the same ranges as every other origin (urdfdom's rotation is not used for sensors)
+  const Pose checked = origin_of(src, e);
   const TiXmlElement* o = e->FirstChildElement("origin");
   const Vec3 rpy = o ? attr_vec3(src, o, "rpy", Vec3::Zero()) : Vec3::Zero();
-  s.origin = Pose{o ? attr_vec3(src, o, "xyz", Vec3::Zero()) : Vec3::Zero(),
-                  quat_from_rpy(rpy.x(), rpy.y(), rpy.z())};
+  s.origin = Pose{checked.position, quat_from_rpy(rpy.x(), rpy.y(), rpy.z())};
   if (e->Attribute("update_rate")) {
     const double rate = attr_double(src, e, "update_rate");
     if (!(rate > 0)) src.fail(e, "sensor '" + s.name + "' needs a positive update_rate");
