@@ -4,21 +4,28 @@ include(GoogleTest)
 # one test binary per source folder; each test file is a suite
 function(amosclimb_test name)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
-  add_executable(test_${name} ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
+  list(FILTER sources EXCLUDE REGEX "climb_test.cpp$")
+  amosclimb_test_binary(test_${name} ${sources})
+  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# a test binary with the shared support files
+function(amosclimb_test_binary target)
+  add_executable(${target} ${ARGN} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
                  ${CMAKE_CURRENT_SOURCE_DIR}/support/scenes.cpp
-                 ${CMAKE_CURRENT_SOURCE_DIR}/support/recorded_trace.cpp)
-  target_include_directories(test_${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/recorded_trace.cpp
+                 ${CMAKE_CURRENT_SOURCE_DIR}/support/golden.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support
                              ${CMAKE_SOURCE_DIR}/src)
-  target_compile_definitions(test_${name} PRIVATE
+  target_compile_definitions(${target} PRIVATE
     AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AMOSCLIMB_BINARY="$<TARGET_FILE:amosclimb>")
-  target_link_libraries(test_${name} PRIVATE amosclimb_core GTest::gtest_main)
-  if(name STREQUAL "render")
-    target_link_libraries(test_${name} PRIVATE amosclimb_render)
+  target_link_libraries(${target} PRIVATE amosclimb_core GTest::gtest_main)
+  if(target STREQUAL "test_render")
+    target_link_libraries(${target} PRIVATE amosclimb_render)
   endif()
-  add_dependencies(test_${name} amosclimb)
-  amosclimb_warnings(test_${name})
-  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  add_dependencies(${target} amosclimb)
+  amosclimb_warnings(${target})
 endfunction()
 
 foreach(folder model world sensors control experiment cli render terrain)
@@ -41,23 +48,51 @@ if(TARGET amosclimb_python)
   add_dependencies(test_cli amosclimb_python)
 endif()
 
+# the 13 cm climb: one process per engine, so its trace is simulated once and all the fig. 5
+# checks and the golden end state read it (a discovered test per case would simulate it 7x)
+amosclimb_test_binary(test_climb ${CMAKE_CURRENT_SOURCE_DIR}/experiment/climb_test.cpp)
+foreach(engine ode mujoco)
+  add_test(NAME climb_13cm_${engine} COMMAND test_climb --gtest_filter=*Climb13cm.*/${engine}
+           WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(climb_13cm_${engine} PROPERTIES LABELS "physics;slow;golden"
+                       TIMEOUT 600)
+endforeach()
+
 # the slurm job array end to end on a throwaway one-node cluster; skipped without slurm/munge
 add_test(NAME slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:amosclimb>)
 set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS slurm)
 
-# the success-rate regression: a reduced sweep (9 and 13 cm x 5 trials) through `check`
-add_test(NAME ci_sweep_regression
-  COMMAND sh -c "rm -rf ci_sweep && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep.yaml' --out ci_sweep --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/ci_sweep.yaml'"
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(ci_sweep_regression PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE)
-
+# the success-rate regression: a reduced sweep (9 and 13 cm x 5 trials), run once, then judged
+# two ways: `check`'s binomial test (the statistical gate) and the golden summary (exact)
+function(amosclimb_sweep_test name experiment baseline)
+  set(skip "")
+  if(name MATCHES "mujoco")
+    set(skip "'$<TARGET_FILE:amosclimb>' --version | grep -q mujoco || exit 77; ")
+  endif()
+  add_test(NAME ${name}_run
+    COMMAND sh -c "${skip}rm -rf ${name} && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/${experiment}.yaml' --out ${name} --quiet"
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(${name}_run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE SKIP_RETURN_CODE 77
+                       FIXTURES_SETUP ${name} LABELS "physics;slow")
+  if(baseline)
+    add_test(NAME ${name}_regression
+      COMMAND sh -c "${skip}'$<TARGET_FILE:amosclimb>' check ${name}/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/${baseline}.yaml'"
+      WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${name}_regression PROPERTIES FIXTURES_REQUIRED ${name}
+                         SKIP_RETURN_CODE 77 LABELS "physics;slow")
+  endif()
+  add_test(NAME golden_${name}
+    COMMAND sh -c "${skip}diff -u '${CMAKE_SOURCE_DIR}/tests/golden/${name}_summary.json' ${name}/summary.json"
+    WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+  set_tests_properties(golden_${name} PROPERTIES FIXTURES_REQUIRED ${name} SKIP_RETURN_CODE 77
+                       LABELS "physics;slow;golden")
+endfunction()
+amosclimb_sweep_test(ci_sweep ci_sweep ci_sweep)
 # and a small sweep in the second engine (skipped where the build has no mujoco)
-add_test(NAME ci_sweep_regression_mujoco
-  COMMAND sh -c "'$<TARGET_FILE:amosclimb>' --version | grep -q mujoco || exit 77; rm -rf ci_sweep_mujoco && '$<TARGET_FILE:amosclimb>' sweep '${CMAKE_SOURCE_DIR}/experiments/ci_sweep_mujoco.yaml' --out ci_sweep_mujoco --quiet && '$<TARGET_FILE:amosclimb>' check ci_sweep_mujoco/summary.json '${CMAKE_SOURCE_DIR}/experiments/baselines/ci_sweep_mujoco.yaml'"
-  WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-set_tests_properties(ci_sweep_regression_mujoco PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE
-                     SKIP_RETURN_CODE 77)
+amosclimb_sweep_test(ci_sweep_mujoco ci_sweep_mujoco ci_sweep_mujoco)
+# the paper sweep itself (5 heights x 20), exact: its statistics are scripts/benchmark.sh's
+amosclimb_sweep_test(paper_sweep paper_sweep "")
 
 # the install is relocatable: no build or source path compiled in (tests/install/install_test.sh)
 add_test(NAME install_relocatable

@@ -3,12 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
 #include "amosclimb/experiment/trial.hpp"
 #include "amosclimb/model/urdf_loader.hpp"
 #include "amosclimb/world/world.hpp"
+#include "golden.hpp"
 #include "recorded_trace.hpp"
 #include "test_paths.hpp"
 
@@ -142,6 +144,25 @@ TEST_P(Climb13cm, BodyFlexionAfterTheMiddleLegsAreOnTopThenNormal) {
       t.first([&](size_t i) { return t.at(i, "sigma_bj") < -0.05; }, t.row_at(middle));
   EXPECT_GT(flexion, middle);
   EXPECT_LT(std::abs(t.at(t.rows.size() - 1, "sigma_bj")), 0.15);
+}
+
+// golden: the climb's end state, bit for bit (tests/golden/climb_13cm_ENGINE.txt); a change
+// meant to alter trajectories rewrites it with AMOSCLIMB_UPDATE_GOLDEN=1 and says so
+TEST_P(Climb13cm, FinalPoseMatchesTheGoldenHash) {
+  const auto& t = trace();
+  std::vector<double> state = t.result.final_pose;
+  state.insert(state.end(), t.rows.back().begin(), t.rows.back().end());
+  char text[512];
+  const auto& p = t.result.final_pose;
+  ASSERT_EQ(p.size(), 7u);
+  std::snprintf(text, sizeof text,
+                "hash %016llx\nsteps %ld\ntime_to_climb_s %.17g\n"
+                "final_pose %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                static_cast<unsigned long long>(test::hash_doubles(state)), t.result.steps,
+                t.result.time_to_climb_s, p[0], p[1], p[2], p[3], p[4], p[5], p[6]);
+  const std::string name = "climb_13cm_" + GetParam() + ".txt";
+  if (test::updating_golden()) test::write_golden(name, text);
+  EXPECT_EQ(test::read_golden(name), text) << "tests/golden/" << name;
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Climb13cm, ::testing::Values("ode", "mujoco"),
