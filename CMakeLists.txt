@@ -95,6 +95,7 @@ amosclimb_warnings(amosclimb_render)
 file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(amosclimb ${CLI_SOURCES})
 target_link_libraries(amosclimb PRIVATE amosclimb_core CLI11::CLI11 ${CMAKE_DL_LIBS})
+target_include_directories(amosclimb PRIVATE src)
 add_dependencies(amosclimb amosclimb_render)
 amosclimb_warnings(amosclimb)
 

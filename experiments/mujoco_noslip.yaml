@@ -3,13 +3,13 @@
 name: mujoco_noslip
 scenario: ../scenarios/step_13cm.yaml
 heights: [0.13]
-set: [world.engine=mujoco, world.contact.cone=elliptic]
+set: [world.engine=mujoco, world.mujoco.cone=elliptic]
 vary:
   variant:
-    - {name: elliptic_noslip_5, set: [world.contact.noslip_iterations=5]}
-    - {name: elliptic_noslip_10, set: [world.contact.noslip_iterations=10]}
-    - {name: elliptic_noslip_20, set: [world.contact.noslip_iterations=20]}
-    - {name: elliptic_noslip_40, set: [world.contact.noslip_iterations=40]}
+    - {name: elliptic_noslip_5, set: [world.mujoco.noslip_iterations=5]}
+    - {name: elliptic_noslip_10, set: [world.mujoco.noslip_iterations=10]}
+    - {name: elliptic_noslip_20, set: [world.mujoco.noslip_iterations=20]}
+    - {name: elliptic_noslip_40, set: [world.mujoco.noslip_iterations=40]}
 trials: 10
 seed: 2012
 randomize:

@@ -9,22 +9,22 @@ set: [world.engine=mujoco]
 vary:
   variant:
     - {name: coulomb}
-    - {name: pyramid_soft, set: [world.contact.cone=pyramidal, world.contact.noslip_iterations=0]}
-    - {name: pyramid_noslip, set: [world.contact.cone=pyramidal]}
-    - {name: elliptic_soft, set: [world.contact.noslip_iterations=0]}
+    - {name: pyramid_soft, set: [world.mujoco.cone=pyramidal, world.mujoco.noslip_iterations=0]}
+    - {name: pyramid_noslip, set: [world.mujoco.cone=pyramidal]}
+    - {name: elliptic_soft, set: [world.mujoco.noslip_iterations=0]}
     # the old mapping with one contact property changed: shells near-frictionless (nominal
     # 0.35), rubber feet at 2.0 on ground and step (nominal 1.0 and 1.5), stiffer contacts
     - name: pyramid_soft_shell_mu_0.05
-      set: [world.contact.cone=pyramidal, world.contact.noslip_iterations=0,
+      set: [world.mujoco.cone=pyramidal, world.mujoco.noslip_iterations=0,
             world.contact.body_friction=0.05]
     - name: pyramid_soft_foot_mu_2.0
-      set: [world.contact.cone=pyramidal, world.contact.noslip_iterations=0,
+      set: [world.mujoco.cone=pyramidal, world.mujoco.noslip_iterations=0,
             world.contact.friction=2.0, world.step_obstacle.friction=2.0]
     - name: pyramid_noslip_foot_mu_2.0
-      set: [world.contact.cone=pyramidal, world.contact.friction=2.0,
+      set: [world.mujoco.cone=pyramidal, world.contact.friction=2.0,
             world.step_obstacle.friction=2.0]
     - name: pyramid_soft_stiffness_x2
-      set: [world.contact.cone=pyramidal, world.contact.noslip_iterations=0,
+      set: [world.mujoco.cone=pyramidal, world.mujoco.noslip_iterations=0,
             scale.contact_stiffness=2]
 trials: 10
 seed: 2012

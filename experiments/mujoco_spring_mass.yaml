@@ -8,8 +8,8 @@ set: [world.engine=mujoco]
 vary:
   variant:
     - {name: foot_share}
-    - {name: body, set: [world.contact.spring_mass=body]}
-    - {name: body_shells, set: [world.contact.spring_mass=body_shells]}
+    - {name: body, set: [world.mujoco.spring_mass=body]}
+    - {name: body_shells, set: [world.mujoco.spring_mass=body_shells]}
 trials: 20
 seed: 2012
 randomize:

@@ -6,8 +6,8 @@ heights: [0.13]
 set: [world.engine=mujoco]
 vary:
   variant:
-    - {name: mujoco_1ms, set: [world.mujoco_substep=0.001]}
-    - {name: mujoco_0.5ms, set: [world.mujoco_substep=0.0005]}
+    - {name: mujoco_1ms, set: [world.mujoco.substep=0.001]}
+    - {name: mujoco_0.5ms, set: [world.mujoco.substep=0.0005]}
 trials: 40
 seed: 2013
 randomize:

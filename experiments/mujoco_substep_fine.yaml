@@ -6,7 +6,7 @@ heights: [0.12, 0.13]
 set: [world.engine=mujoco]
 vary:
   variant:
-    - {name: mujoco_0.25ms, set: [world.mujoco_substep=0.00025]}
+    - {name: mujoco_0.25ms, set: [world.mujoco.substep=0.00025]}
 trials: 20
 seed: 2012
 randomize:

@@ -9,9 +9,9 @@ vary:
     - {name: ode_10ms}
     - {name: ode_5ms, set: [world.dt=0.005]}
     - {name: ode_2.5ms, set: [world.dt=0.0025]}
-    - {name: mujoco_2ms, set: [world.engine=mujoco, world.mujoco_substep=0.002]}
-    - {name: mujoco_1ms, set: [world.engine=mujoco, world.mujoco_substep=0.001]}
-    - {name: mujoco_0.5ms, set: [world.engine=mujoco, world.mujoco_substep=0.0005]}
+    - {name: mujoco_2ms, set: [world.engine=mujoco, world.mujoco.substep=0.002]}
+    - {name: mujoco_1ms, set: [world.engine=mujoco, world.mujoco.substep=0.001]}
+    - {name: mujoco_0.5ms, set: [world.engine=mujoco, world.mujoco.substep=0.0005]}
 trials: 20
 seed: 2012
 randomize:

@@ -3,7 +3,7 @@ name: gap_08cm
 duration: 180.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
   terrain:
     - {type: gap, width: 0.08, depth: 0.10, distance: 0.75, before: 1.5, after: 1.5}
 robot:

@@ -3,7 +3,7 @@ name: ramp_15deg
 duration: 240.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
   terrain:
     - {type: ramp, angle_deg: 15, length: 0.6, distance: 0.75, width: 3.0, top: 1.5}
 robot:

@@ -3,7 +3,7 @@ name: rough_2cm
 duration: 240.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
   terrain:
     - {type: rough, amplitude: 0.02, wavelength: 0.2, seed: 1, size: [2.0, 2.0], distance: 0.5}
 robot:

@@ -3,7 +3,7 @@ name: stairs_3x08cm
 duration: 240.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
   terrain:
     - {type: stairs, count: 3, rise: 0.08, run: 0.3, distance: 0.75, width: 3.0, top: 1.0}
 robot:

@@ -3,7 +3,7 @@ name: step_10cm
 duration: 120.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
   step_obstacle:
     height: 0.10
     distance: 0.75

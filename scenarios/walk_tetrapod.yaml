@@ -3,7 +3,7 @@ name: walk_tetrapod
 duration: 30.0
 world:
   dt: 0.01
-  step: worldstep
+  ode: {step: worldstep}
 robot:
   urdf: ../models/amos2/amos2.urdf
 controller:

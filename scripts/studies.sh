@@ -93,7 +93,7 @@ for study in "${studies[@]}"; do
       cp out/mujoco_substep_fine.txt "$results/mujoco_substep_fine_table.txt"
       # the 13 cm trials of the 2 ms cell again at 0.5 ms, from the same seeds and draws
       /usr/bin/python3 scripts/paired_rerun.py out/step_convergence h0.130_mujoco_2ms_ \
-        --base world.mujoco_substep=0.002 --set world.mujoco_substep=0.0005 \
+        --base world.mujoco.substep=0.002 --set world.mujoco.substep=0.0005 \
         | tee "$results/paired_substep_13cm.txt" ;;
     figures)
       # seed 1 of the 13 cm scenario: a frame at 45 s (middle legs on top) and its fig. 5 plot

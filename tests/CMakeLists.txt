@@ -2,11 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # one test binary per source folder; each test file is a suite
-function(amosclimb_test name)
+function(amosclimb_test name)  # ARGN: its labels
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}/*.cpp)
   list(FILTER sources EXCLUDE REGEX "climb_test.cpp$")
   amosclimb_test_binary(test_${name} ${sources})
-  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(test_${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS "${ARGN};sanitize")
 endfunction()
 
 # a test binary with the shared support files
@@ -20,7 +21,7 @@ function(amosclimb_test_binary target)
   target_compile_definitions(${target} PRIVATE
     AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     AMOSCLIMB_BINARY="$<TARGET_FILE:amosclimb>")
-  target_link_libraries(${target} PRIVATE amosclimb_core GTest::gtest_main)
+  target_link_libraries(${target} PRIVATE amosclimb_core GTest::gtest_main nlohmann_json::nlohmann_json)
   if(target STREQUAL "test_render")
     target_link_libraries(${target} PRIVATE amosclimb_render)
   endif()
@@ -28,8 +29,13 @@ function(amosclimb_test_binary target)
   amosclimb_warnings(${target})
 endfunction()
 
-foreach(folder model world sensors control experiment cli render terrain)
-  amosclimb_test(${folder})
+# labels: unit (no physics beyond a few steps: the fast stage), physics (short simulations),
+# slow (long climbs and sweeps), golden (exact stored results), sanitize (run under asan/ubsan)
+foreach(folder model sensors control cli render terrain config)
+  amosclimb_test(${folder} unit)
+endforeach()
+foreach(folder world experiment)
+  amosclimb_test(${folder} physics)
 endforeach()
 
 # controller plug-ins for the registry's tests (tests/data/controllers/test_plugin.cpp)
@@ -61,7 +67,7 @@ endforeach()
 # the slurm job array end to end on a throwaway one-node cluster; skipped without slurm/munge
 add_test(NAME slurm_sweep
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:amosclimb>)
-set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS slurm)
+set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 RUN_SERIAL TRUE LABELS "slurm;slow")
 
 # the success-rate regression: a reduced sweep (9 and 13 cm x 5 trials), run once, then judged
 # two ways: `check`'s binomial test (the statistical gate) and the golden summary (exact)
@@ -98,13 +104,13 @@ amosclimb_sweep_test(paper_sweep paper_sweep "")
 add_test(NAME install_relocatable
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${CMAKE_BINARY_DIR}
                  ${CMAKE_SOURCE_DIR})
-set_tests_properties(install_relocatable PROPERTIES TIMEOUT 300)
+set_tests_properties(install_relocatable PROPERTIES TIMEOUT 300 LABELS physics)
 
 # the python api (python/tests), with the package of this build
 if(TARGET _amosclimb)
   add_test(NAME python_api COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
            ${CMAKE_SOURCE_DIR}/python/tests)
-  set_tests_properties(python_api PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(python_api PROPERTIES TIMEOUT 300 LABELS physics ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/lib/amosclimb/python;AMOSCLIMB_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
 endif()
 
@@ -138,6 +144,7 @@ foreach(target urdf scenario set experiment record baseline trial_ode trial_mujo
     list(APPEND inputs ${CMAKE_SOURCE_DIR}/scenarios)
   endif()
   add_test(NAME fuzz_replay_${target} COMMAND fuzz_replay_${target} ${inputs})
+  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS "unit;sanitize")
 endforeach()
 
 # the docs: the generated reference is current, the changelog names this version, no log

@@ -4,6 +4,7 @@
 
 #include "amosclimb/experiment/outcome.hpp"
 #include "amosclimb/experiment/scenario.hpp"
+#include "config/reference.hpp"
 #include "commands.hpp"
 
 namespace amosclimb::cli {
@@ -18,10 +19,17 @@ Action add_config_command(CLI::App& app) {
   cmd->add_option("--set", *sets, "override a scenario value: dotted.key=value")
       ->allow_extra_args(false);
   cmd->add_flag("--reference", *reference,
-                "print every scenario key with its type, unit, default and meaning (markdown)");
+                "print every scenario key with its type, unit, default, range and meaning "
+                "(markdown)");
   auto outcomes = std::make_shared<bool>(false);
   cmd->add_flag("--outcomes", *outcomes, "print every trial outcome and its meaning (markdown)");
-  return [scenario, sets, reference, outcomes] {
+  auto schema = std::make_shared<bool>(false);
+  cmd->add_flag("--schema", *schema, "print the JSON Schema of scenario files");
+  return [scenario, sets, reference, outcomes, schema] {
+    if (*schema) {
+      std::cout << scenario_json_schema();
+      return 0;
+    }
     if (*outcomes) {
       std::cout << outcome_reference_markdown();
       return 0;

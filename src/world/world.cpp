@@ -6,22 +6,12 @@
 #include <limits>
 
 #include "amosclimb/core/error.hpp"
-#include "engine.hpp"
+#include "world/engines.hpp"
 
 namespace amosclimb {
 namespace {
 
 constexpr double kStopMargin = 0.035;  // servo targets stay 2 deg inside the joint range [rad]
-
-std::unique_ptr<WorldEngine> make_engine(const EngineSetup& setup) {
-  switch (setup.config.engine) {
-    case Engine::kOde:
-      return make_ode_world(setup);
-    case Engine::kMujoco:
-      return make_mujoco_world(setup);
-  }
-  throw Error("unknown engine");
-}
 
 int shape_index(const RobotModel& model, int link, const std::string& shape) {
   const auto& shapes = model.links[link].shapes;
@@ -32,10 +22,6 @@ int shape_index(const RobotModel& model, int link, const std::string& shape) {
 }
 
 }  // namespace
-
-bool engine_available(Engine engine) {
-  return engine == Engine::kOde || mujoco_available();
-}
 
 struct World::Impl {
   const RobotModel& model;
@@ -52,7 +38,7 @@ World::World(const RobotModel& model, const WorldConfig& config, const ServoConf
              const std::vector<double>& angles, const std::vector<Heightfield>& heightfields)
     : impl_(std::make_unique<Impl>(
           Impl{model, RobotLayout::find(model), config, obstacles, heightfields, {}, nullptr})) {
-  impl_->engine = make_engine(
+  impl_->engine = engine_entry(config.engine).make(
       EngineSetup{model, impl_->layout, config, servo, obstacles, base, angles, heightfields});
   impl_->targets.assign(model.joints.size(), 0.0);
   for (size_t j = 0; j < angles.size() && j < model.joints.size(); ++j)
@@ -61,8 +47,8 @@ World::World(const RobotModel& model, const WorldConfig& config, const ServoConf
 
 World::~World() = default;
 
-void World::seed_solver(std::uint64_t seed) {
-  seed_ode_solver(seed);
+void World::seed_solver(Engine engine, std::uint64_t seed) {
+  engine_entry(engine).seed(seed);
 }
 
 void World::set_targets(const std::vector<double>& targets) {

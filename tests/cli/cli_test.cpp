@@ -86,7 +86,7 @@ TEST(CliRun, SetIsCheckedLikeTheFile) {
   const auto bad =
       run_cli("run " + test::source_path("scenarios/stand.yaml") + " --set world.dt=-1");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("'world.dt' must be positive"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("'world.dt' must be 0.0001..0.02 s"), std::string::npos) << bad.err;
 }
 
 TEST(CliRun, MissingScenarioAndMissingUrdf) {
@@ -123,11 +123,24 @@ TEST(CliRun, JsonHasTheResultKeys) {
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 21);  // header + 20 control steps
 }
 
-TEST(CliRun, OdeInternalFailureEndsWithOneLineNotAnAbort) {
+// a renamed key still works for one release, with one warning line naming the new name
+TEST(CliRun, RenamedKeyWorksWithAWarning) {
+  const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
+                         " --set duration=0.5 --set world.contact.friction_solve=lcp --json");
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("warning: 'world.contact.friction_solve' is now 'world.ode.friction_solve' "
+                       "(the old name goes in 0.4)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// a value that made ode give up (gravity 1e308) is stopped by its key's range, by name
+TEST(CliRun, AValueThatWouldAbortOdeIsRefusedByItsKey) {
   const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +
                          " --set 'world.gravity=[0, 0, 1e308]'");
-  EXPECT_EQ(r.exit_code, 3);
-  EXPECT_NE(r.err.find("amosclimb: error: ode gave up"), std::string::npos) << r.err;
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'world.gravity' must be -100..100 m/s^2"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
 }
 

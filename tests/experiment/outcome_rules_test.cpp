@@ -184,8 +184,7 @@ TEST(ScenarioKeys, RobustnessKeysAreRangeChecked) {
   EXPECT_EQ(load_error({"scale.mass=3"}), "--set scale.mass=3: error: 'scale.mass' must be 0.5..2");
   EXPECT_NE(load_error({"servo.model=perfect"}).find("'servo.model'"), std::string::npos);
   EXPECT_EQ(load_error({"sensors.ir_range_m=0.5"}),
-            "--set sensors.ir_range_m=0.5: error: 'sensors.ir_range_m' must be at most 0.2 m (0 = "
-            "the urdf's range)");
+            "--set sensors.ir_range_m=0.5: error: 'sensors.ir_range_m' must be 0..0.2 m");
 }
 
 }  // namespace

@@ -457,8 +457,9 @@ TEST_F(SweepInputTest, OutputUnderARegularFileIsRefused) {
 // --- run-time failures are data ---------------------------------------------------------------
 
 TEST_F(SweepTest, NumericalBlowUpIsRecordedAndTheSweepFinishes) {
-  const std::string e = write_experiment(small_experiment(", \"world.gravity=[0, 0, -1.0e200]\""));
-  const auto r = test::run_cli("sweep " + e + " --out " + path("out") + " --quiet --jobs 2");
+  const std::string e = write_experiment(small_experiment());
+  const auto r = test::run_cli("sweep " + e + " --out " + path("out") + " --quiet --jobs 2",
+                               "AMOSCLIMB_FAULT=numerical_failure_at=0.05");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto files = trial_files(path("out"));
   ASSERT_EQ(files.size(), 4u);

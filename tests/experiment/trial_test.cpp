@@ -57,7 +57,7 @@ TEST(Walk, FeetStayInsideTheFrictionCone) {
   EXPECT_LE(held.foot_friction_max, 1.0 * 1.05);  // mu 1.0 on the ground, the solve's 2 % slack
   EXPECT_GT(held.mean_speed_mps, 0.012);          // and it still walks
   const TrialResult lcp = run_trial(
-      model(), scenario("walk_flat", {"duration=15", "world.contact.friction_solve=lcp"}), 3);
+      model(), scenario("walk_flat", {"duration=15", "world.ode.friction_solve=lcp"}), 3);
   EXPECT_GT(lcp.foot_friction_max, 2.0);
 }
 
@@ -124,8 +124,10 @@ TEST(Trial, SameSeedGivesTheSameTrajectory) {
 }
 
 TEST(Trial, NumericalBlowUpEndsTheRun) {
-  const TrialResult r =
-      run_trial(model(), scenario("stand", {"world.gravity=[0, 0, -1.0e200]"}), 1);
+  // past every key's range, so set in the struct: the trial loop still catches it
+  Scenario s = scenario("stand");
+  s.world.gravity = Vec3(0, 0, -1.0e200);
+  const TrialResult r = run_trial(model(), s, 1);
   EXPECT_EQ(r.outcome, Outcome::kNumericalFailure);
   EXPECT_NE(r.message.find("non-finite"), std::string::npos);
   EXPECT_LT(r.sim_time_s, 0.1);

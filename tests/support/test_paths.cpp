@@ -41,12 +41,13 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
-CommandResult run_cli(const std::string& args) {
+CommandResult run_cli(const std::string& args, const std::string& env) {
   static int counter = 0;
   const std::string base =
       temp_dir("cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out = base + "/out.txt", err = base + "/err.txt";
-  const std::string cmd = std::string(AMOSCLIMB_BINARY) + " " + args + " >" + out + " 2>" + err;
+  const std::string cmd = (env.empty() ? "" : env + " ") + std::string(AMOSCLIMB_BINARY) + " " +
+                          args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
   CommandResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

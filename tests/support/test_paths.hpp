@@ -16,7 +16,8 @@ struct CommandResult {
   std::string out;
   std::string err;
 };
-// runs the amosclimb binary with the given arguments (a shell-quoted string)
-CommandResult run_cli(const std::string& args);
+// runs the amosclimb binary with the given arguments (a shell-quoted string), with `env`
+// ("NAME=value ...") added to its environment
+CommandResult run_cli(const std::string& args, const std::string& env = "");
 
 }  // namespace amosclimb::test

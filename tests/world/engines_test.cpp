@@ -223,8 +223,8 @@ double tilted_foot_drift(WorldConfig c) {
 // the feet slide, the soft constraint lets them creep
 TEST_F(BothEngines, HoldTheCoulombCircle) {
   WorldConfig pyramid = on(Engine::kMujoco), soft = on(Engine::kMujoco);
-  pyramid.contact.cone = FrictionCone::kPyramidal;
-  soft.contact.noslip_iterations = 0;
+  pyramid.mujoco.cone = FrictionCone::kPyramidal;
+  soft.mujoco.noslip_iterations = 0;
   const double ode = tilted_foot_drift(on(Engine::kOde));
   const double held = tilted_foot_drift(on(Engine::kMujoco));
   const double slid = tilted_foot_drift(pyramid);

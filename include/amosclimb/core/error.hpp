@@ -13,4 +13,7 @@ class Error : public std::runtime_error {
 // "file:line: error: message" (line omitted when 0)
 std::string located(const std::string& file, int line, const std::string& message);
 
+// prints a warning line to stderr, once per process for the same text
+void warn_once(const std::string& line);
+
 }  // namespace amosclimb

@@ -4,33 +4,13 @@
 #include <vector>
 
 #include "amosclimb/core/vec.hpp"
+#include "amosclimb/world/mujoco/mujoco_config.hpp"
+#include "amosclimb/world/ode/ode_config.hpp"
 
 namespace amosclimb {
 
-enum class StepMethod { kWorldStep, kQuickStep };
-
-// which physics engine steps the world (README "Two engines")
+// which physics engine steps the world (docs/design/engines.md)
 enum class Engine { kOde, kMujoco };
-
-// how ode bounds contact friction (README "Friction that holds the cone")
-enum class FrictionSolve {
-  kCoulomb,  // every contact's friction within mu x its own final normal force (re-solved)
-  kLcp,      // ode's dantzig bounds as they fall: mu x the normal force found mid-pivot
-};
-
-// mujoco's friction cone (README "Two engines")
-enum class FrictionCone {
-  kPyramidal,  // four edges at mu along the contact frame's axes, mu / sqrt 2 between them
-  kElliptic,   // the coulomb circle, as ode's coulomb solve holds it
-};
-
-// mujoco only: the mass through which ode's spring and damper per point become mujoco's
-// acceleration-law solref (README "Two engines")
-enum class SpringMass {
-  kFootShare,   // every pair: the weight one foot carries (total / 6), same frequency and damping
-  kBody,        // every pair: its robot body's effective mass, the same N/m and N s/m as ode
-  kBodyShells,  // the feet by the foot share, every other shape by its body's effective mass
-};
 
 struct ContactConfig {
   double friction = 1.0;        // coulomb mu of the rubber feet on the ground [-]
@@ -38,27 +18,17 @@ struct ContactConfig {
   double stiffness = 20000.0;   // contact spring per contact point [N/m]
   double damping = 200.0;       // contact damper per contact point [N s/m]
   int max_points = 4;           // contact points per geom pair
-  FrictionSolve solve = FrictionSolve::kCoulomb;
-  int solve_passes = 8;  // coulomb: at most this many solves of one step [-]
-  // mujoco only: the coulomb circle held without the soft constraint's creep, the law ode's
-  // coulomb solve holds (README "Two engines")
-  int noslip_iterations = 10;  // its noslip solver's iterations, 0 off [-]
-  FrictionCone cone = FrictionCone::kElliptic;
-  SpringMass spring_mass = SpringMass::kFootShare;
 };
 
 struct WorldConfig {
   Engine engine = Engine::kOde;
   double dt = 0.01;  // physics step [s]
-  // mujoco only: its own step at most, dt in equal substeps [s]; the 12-13 cm rates converge
-  // at 0.5 ms, coarser steps climb fewer 13 cm steps (README "Two engines")
-  double mujoco_substep = 0.0005;
-  StepMethod step = StepMethod::kWorldStep;
-  int quickstep_iterations = 20;
   Vec3 gravity = Vec3(0, 0, -9.81);  // [m/s^2]
   double erp = 0.2;                  // joint error reduction per step [-]
   double cfm = 1e-6;                 // joint constraint force mixing [-]
   ContactConfig contact;
+  OdeConfig ode;        // world.ode.*: read when the engine is ode
+  MujocoConfig mujoco;  // world.mujoco.*: read when the engine is mujoco
   double mass_scale =
       1.0;  // every link's mass and inertia times this [-] (scenario key scale.mass)
 };
@@ -103,11 +73,7 @@ struct ServoConfig {
   double effort_scale = 1.0;  // every joint's stall torque = urdf effort times this [-]
 };
 
-const char* to_string(StepMethod m);
 const char* to_string(Engine e);
 const char* to_string(ServoModel m);
-const char* to_string(FrictionSolve f);
-const char* to_string(FrictionCone c);
-const char* to_string(SpringMass s);
 
 }  // namespace amosclimb

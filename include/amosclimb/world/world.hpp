@@ -47,8 +47,8 @@ class World {
   World(const World&) = delete;
   World& operator=(const World&) = delete;
 
-  // seeds ode's process-wide generator (quickstep's constraint order) for this trial
-  static void seed_solver(std::uint64_t seed);
+  // seeds the engine's process-wide generator (ode: quickstep's constraint order) for a trial
+  static void seed_solver(Engine engine, std::uint64_t seed);
 
   // servo targets, one per model joint [rad]; clamped 2 deg inside the joint range
   void set_targets(const std::vector<double>& targets);

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 
 #include "amosclimb/control/controller.hpp"
 #include "amosclimb/core/time_text.hpp"
@@ -51,6 +53,16 @@ double start_height(const RobotModel& model, const RobotLayout& layout,
     if (top > 0) z = std::max(z, top - (c.z() - base.position.z() - r) + 0.0005);
   }
   return z;
+}
+
+// fault injection for the tests of what follows a numerical failure (no scenario value can
+// cause one: every key has a range): AMOSCLIMB_FAULT=numerical_failure_at=SECONDS
+double injected_failure_time() {
+  const char* fault = std::getenv("AMOSCLIMB_FAULT");
+  const std::string prefix = "numerical_failure_at=";
+  if (fault == nullptr || std::string(fault).rfind(prefix, 0) != 0)
+    return std::numeric_limits<double>::infinity();
+  return std::strtod(fault + prefix.size(), nullptr);
 }
 
 // fills `targets` (model order) from a command (controller order), reusing its storage
@@ -123,7 +135,8 @@ std::vector<std::string> trace_columns(const Scenario& s) {
 TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::uint64_t seed,
                       const TrialHooks& hooks) {
   const auto wall_start = std::chrono::steady_clock::now();
-  World::seed_solver(seed);
+  World::seed_solver(scenario.world.engine, seed);
+  const double fault_at = injected_failure_time();
   SensorSuite sensors(model, scenario.sensors, seed);
   const RobotLayout& layout = sensors.layout();
   auto controller = make_controller(scenario.controller);
@@ -182,7 +195,7 @@ TrialResult run_trial(const RobotModel& model, const Scenario& scenario, std::ui
       }
     }
     frames.emit_due(world);
-    if (world.step() == StepStatus::kNumericalFailure) {
+    if (world.step() == StepStatus::kNumericalFailure || world.time() >= fault_at) {
       obs.numerical_failure(world);
       ++step;
       break;

@@ -147,8 +147,8 @@ struct MjcfBuilder {
     xml << "<mujoco model=\"" << s.model.name << "\">\n"
         << "  <compiler angle=\"radian\" inertiafromgeom=\"false\"/>\n"
         << "  <option timestep=\"" << num(dt) << "\" gravity=\"" << vec_text(g)
-        << "\" integrator=\"Euler\" cone=\"" << to_string(s.config.contact.cone)
-        << "\" noslip_iterations=\"" << s.config.contact.noslip_iterations << "\"/>\n"
+        << "\" integrator=\"Euler\" cone=\"" << to_string(s.config.mujoco.cone)
+        << "\" noslip_iterations=\"" << s.config.mujoco.noslip_iterations << "\"/>\n"
         << "  <size nconmax=\"" << kMaxContacts << "\" njmax=\"" << kMaxRows << "\"/>\n"
         << "  <default><geom contype=\"0\" conaffinity=\"0\" condim=\"3\"/></default>\n";
     heightfield_assets();

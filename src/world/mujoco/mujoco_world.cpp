@@ -76,7 +76,7 @@ class MujocoWorld final : public WorldEngine {
       throw Error("servo.model " + std::string(to_string(servo_.model)) +
                   ": mujoco has only the torque_speed servo (use world.engine ode)");
     substeps_ =
-        std::max(1, static_cast<int>(std::ceil(config_.dt / config_.mujoco_substep - 1e-9)));
+        std::max(1, static_cast<int>(std::ceil(config_.dt / config_.mujoco.substep - 1e-9)));
     load(write_mjcf(s, config_.dt / substeps_));
     servos_ = std::make_unique<ServoModes>(m_, index_, model_, servo_);
     set_body_springs();
@@ -161,7 +161,7 @@ class MujocoWorld final : public WorldEngine {
   // body's translational invweight0, the world's is 0), so the pair is ode's k N/m and c N s/m.
   // the damping is capped at 1 / substep, past which an explicit damper overshoots
   void set_body_springs() {
-    const SpringMass mode = config_.contact.spring_mass;
+    const SpringMass mode = config_.mujoco.spring_mass;
     if (mode == SpringMass::kFootShare) return;
     for (int p = 0; p < m_->npair; ++p) {
       const int g1 = m_->pair_geom1[p];

@@ -399,15 +399,15 @@ class OdeWorld final : public WorldEngine {
   // point's bound at mu x the normal force it got, never raising a bound, until all hold.
   void solve_step() {
     make_contact_joints(false);
-    if (config.step == StepMethod::kQuickStep) {
-      dWorldSetQuickStepNumIterations(world, config.quickstep_iterations);
+    if (config.ode.step == StepMethod::kQuickStep) {
+      dWorldSetQuickStepNumIterations(world, config.ode.quickstep_iterations);
       dWorldQuickStep(world, config.dt);
       return;
     }
-    if (config.contact.solve == FrictionSolve::kCoulomb) save_bodies();
+    if (config.ode.friction_solve == FrictionSolve::kCoulomb) save_bodies();
     dWorldStep(world, config.dt);
-    if (config.contact.solve != FrictionSolve::kCoulomb) return;
-    for (int pass = 1; pass < config.contact.solve_passes; ++pass) {
+    if (config.ode.friction_solve != FrictionSolve::kCoulomb) return;
+    for (int pass = 1; pass < config.ode.friction_passes; ++pass) {
       if (!tighten_friction_bounds()) return;
       restore_bodies();
       make_contact_joints(true);

@@ -1,0 +1,110 @@
+#include "config/reference.hpp"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "config/scenario_keys.hpp"
+
+namespace amosclimb {
+namespace {
+
+std::string range_cell(const ScenarioKey& r) {
+  if (r.type == KeyType::kChoice) {
+    std::string text;
+    for (const auto& c : r.choices) text += (text.empty() ? "" : ", ") + c;
+    return text;
+  }
+  if (r.type != KeyType::kNumber && r.type != KeyType::kInteger && r.type != KeyType::kVec3)
+    return "";
+  if (!std::isfinite(r.range.lo) && !std::isfinite(r.range.hi)) return "";
+  std::string text = r.range.lo_open ? "(" : "[";
+  text += std::isfinite(r.range.lo) ? value_text(r.range.lo) : "-inf";
+  text += ", ";
+  text += std::isfinite(r.range.hi) ? value_text(r.range.hi) : "inf";
+  return text + (r.range.hi_open ? ")" : "]");
+}
+
+nlohmann::json leaf_schema(const ScenarioKey& r, const Scenario& d) {
+  nlohmann::json j;
+  j["description"] = r.meaning + (r.unit == "-" ? "" : " [" + r.unit + "]");
+  const auto bounds = [&r](nlohmann::json& n) {
+    if (std::isfinite(r.range.lo)) n[r.range.lo_open ? "exclusiveMinimum" : "minimum"] = r.range.lo;
+    if (std::isfinite(r.range.hi)) n[r.range.hi_open ? "exclusiveMaximum" : "maximum"] = r.range.hi;
+  };
+  switch (r.type) {
+    case KeyType::kNumber:
+    case KeyType::kInteger:
+      j["type"] = r.type == KeyType::kNumber ? "number" : "integer";
+      bounds(j);
+      break;
+    case KeyType::kBoolean:
+      j["type"] = "boolean";
+      break;
+    case KeyType::kText:
+      j["type"] = "string";
+      break;
+    case KeyType::kChoice:
+      j["enum"] = r.choices;
+      break;
+    case KeyType::kVec3:
+      j["type"] = "array";
+      j["minItems"] = 3;
+      j["maxItems"] = 3;
+      j["items"] = {{"type", "number"}};
+      bounds(j["items"]);
+      break;
+  }
+  if (!r.by_hand) j["default"] = nlohmann::json::parse(
+                      r.type == KeyType::kChoice || r.type == KeyType::kText
+                          ? nlohmann::json(value_text(r.get(d))).dump()
+                          : value_text(r.get(d)));
+  return j;
+}
+
+// the object at a dotted path of the schema, made on the way
+nlohmann::json& object_at(nlohmann::json& root, const std::string& path) {
+  nlohmann::json* node = &root;
+  std::stringstream ss(path);
+  for (std::string part; std::getline(ss, part, '.');) {
+    nlohmann::json& props = (*node)["properties"];
+    if (!props.contains(part)) props[part] = {{"type", "object"}, {"additionalProperties", false}};
+    node = &props[part];
+  }
+  return *node;
+}
+
+}  // namespace
+
+std::string key_reference_markdown(const Scenario& defaults) {
+  std::ostringstream o;
+  o << "| key | type | unit | default | range | meaning |\n|---|---|---|---|---|---|\n";
+  for (const auto& r : scenario_keys()) {
+    const std::string value = r.by_hand ? "" : "`" + value_text(r.get(defaults)) + "`";
+    o << "| `" << r.path << "` | " << type_name(r.type) << " | " << r.unit << " | " << value
+      << " | " << range_cell(r) << " | " << r.meaning << " |\n";
+  }
+  return o.str();
+}
+
+std::string scenario_json_schema() {
+  const Scenario d;
+  nlohmann::json root = {{"$schema", "https://json-schema.org/draft/2020-12/schema"},
+                         {"title", "amosclimb scenario"},
+                         {"type", "object"},
+                         {"additionalProperties", false}};
+  for (const auto& r : scenario_keys()) {
+    const auto dot = r.path.rfind('.');
+    nlohmann::json& parent = dot == std::string::npos ? root : object_at(root, r.path.substr(0, dot));
+    parent["properties"][r.path.substr(dot == std::string::npos ? 0 : dot + 1)] = leaf_schema(r, d);
+  }
+  // the lists, described rather than spelt out here
+  object_at(root, "world")["properties"]["terrain"] = {
+      {"type", "array"}, {"description", "terrain pieces (docs/reference/scenario-keys.md)"}};
+  object_at(root, "world")["properties"]["obstacles"] = {
+      {"type", "array"}, {"description", "boxes: name, size, center, yaw_deg, friction"}};
+  object_at(root, "outcome.goal");
+  return root.dump(2) + "\n";
+}
+
+}  // namespace amosclimb

@@ -1,0 +1,45 @@
+// ode's entry in the engine registry and its own scenario keys, world.ode.*
+#include "world/engines.hpp"
+
+namespace amosclimb {
+namespace {
+
+const std::vector<std::pair<std::string, StepMethod>> kSteppers{
+    {"worldstep", StepMethod::kWorldStep}, {"quickstep", StepMethod::kQuickStep}};
+const std::vector<std::pair<std::string, FrictionSolve>> kSolves{
+    {"coulomb", FrictionSolve::kCoulomb}, {"lcp", FrictionSolve::kLcp}};
+
+std::vector<KeyRow<WorldConfig>> ode_keys() {
+  using namespace keys;
+  using W = WorldConfig;
+  using O = OdeConfig;
+  return {
+      choice<W>("world.ode.step", kSteppers,
+                "stepper: worldstep (exact LCP, the default) or quickstep (iterative)", &W::ode,
+                &O::step),
+      integer<W>("world.ode.quickstep_iterations", "-", closed(1, 1000), "iterations of quickstep",
+                 &W::ode, &O::quickstep_iterations),
+      choice<W>("world.ode.friction_solve", kSolves,
+                "coulomb (friction within mu x each contact's final normal force, re-solved) or "
+                "lcp (dantzig's bounds as they fall, exceeded when normals change)",
+                &W::ode, &O::friction_solve),
+      integer<W>("world.ode.friction_passes", "-", closed(2, 32),
+                 "coulomb: at most this many solves of a step", &W::ode, &O::friction_passes),
+  };
+}
+
+}  // namespace
+
+const char* to_string(StepMethod m) {
+  return keys::name_of(kSteppers, m);
+}
+
+const char* to_string(FrictionSolve f) {
+  return keys::name_of(kSolves, f);
+}
+
+EngineEntry ode_engine() {
+  return {Engine::kOde, "ode", [] { return true; }, make_ode_world, seed_ode_solver, ode_keys};
+}
+
+}  // namespace amosclimb
