@@ -2,16 +2,24 @@
 # runs one libfuzzer target for a while on a corpus seeded from the repository's own files.
 # usage: scripts/fuzz.sh TARGET SECONDS   (TARGET: urdf scenario set experiment record baseline
 #        trial_ode trial_mujoco summary resume)
+#        scripts/fuzz.sh all 0             (builds every target, runs none)
 # crashes land in out/fuzz/TARGET/crashes/; commit each as a regression test input.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:?usage: scripts/fuzz.sh TARGET SECONDS}
 seconds=${2:?usage: scripts/fuzz.sh TARGET SECONDS}
 repo=$PWD
-scripts/setup.sh --with-fuzz --no-build
-cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
-  -DAMOSCLIMB_FUZZ=ON >/dev/null
-cmake --build build-fuzz -j "$(nproc)" --target "fuzz_$target"
+# AMOSCLIMB_FUZZ_BUILT=1: build-fuzz/ is already built (several targets run side by side)
+if [[ "${AMOSCLIMB_FUZZ_BUILT:-}" != 1 ]]; then
+  scripts/setup.sh --with-fuzz --no-build
+  cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+    -DAMOSCLIMB_FUZZ=ON >/dev/null
+  if [[ $target == all ]]; then
+    cmake --build build-fuzz -j "$(nproc)"
+    exit 0
+  fi
+  cmake --build build-fuzz -j "$(nproc)" --target "fuzz_$target"
+fi
 
 corpus=out/fuzz/$target/corpus
 mkdir -p "$corpus" "out/fuzz/$target/crashes"

@@ -86,6 +86,19 @@ const BadInput kCases[] = {
      "'world.ode.friction_solve'?)"},
     {"cone_unknown", "world: {engine: mujoco, contact: {cone: round}}\n", "run {D}/f.yaml",
      "{D}/f.yaml:1:41: error: 'world.mujoco.cone' must be one of"},
+    {"terrain_index_past_the_end", "", "run {S}/scenarios/stairs_3x08cm.yaml --set "
+     "world.terrain[1].rise=0.1",
+     "--set world.terrain[1].rise=0.1: error: 'terrain' has 1 items (indices 0..0)"},
+    {"terrain_index_not_a_list", "", "run {S}/scenarios/stand.yaml --set world.terrain[0].rise=0.1",
+     "--set world.terrain[0].rise=0.1: error: 'terrain' is not a list in this scenario"},
+    {"terrain_value_out_of_range", "", "run {S}/scenarios/stairs_3x08cm.yaml --set "
+     "world.terrain[0].rise=0.9",
+     "--set world.terrain[0].rise=0.9: error: 'world.terrain[0].rise' must be at most 0.5 m"},
+    {"step_on_terrain",
+     "world:\n  terrain: [{type: stairs, distance: 0.75}]\n  step_obstacle: {distance: 1.0}\n",
+     "run {D}/f.yaml",
+     "{D}/f.yaml:3:29: error: 'world.step_obstacle.distance' puts the step onto the ground of "
+     "world.terrain[0] (stairs)"},
     {"renamed_and_new_name", "world: {mujoco_substep: 0.001, mujoco: {substep: 0.002}}\n",
      "run {D}/f.yaml",
      "{D}/f.yaml:1:25: error: 'world.mujoco_substep' and its new name 'world.mujoco.substep' are "

@@ -123,6 +123,14 @@ TEST(CliRun, JsonHasTheResultKeys) {
   EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 21);  // header + 20 control steps
 }
 
+// a terrain piece's key is addressable by its index, in --set as in vary and randomize
+TEST(CliRun, TerrainPieceKeysCanBeSet) {
+  const auto r = run_cli("config " + test::source_path("scenarios/stairs_3x08cm.yaml") +
+                         " --set world.terrain[0].rise=0.06");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("rise: 0.06"), std::string::npos) << r.out;
+}
+
 // a renamed key still works for one release, with one warning line naming the new name
 TEST(CliRun, RenamedKeyWorksWithAWarning) {
   const auto r = run_cli("run " + test::source_path("scenarios/stand.yaml") +

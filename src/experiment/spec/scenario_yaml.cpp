@@ -60,11 +60,16 @@ void read_world(StrictMap m, Scenario& s) {
   read_engine_keys(m, s);
   int i = 0;
   for (const auto& n : m.list("obstacles")) s.obstacles.push_back(read_box(m, n, i++));
+  s.terrain = read_terrain(m);
   if (m.has("step_obstacle")) {
     s.step = StepObstacle{};
-    read_section(m, "step_obstacle", "world.step_obstacle", s);
+    StrictMap step = m.map("step_obstacle");
+    read_keys(step, "world.step_obstacle", s);
+    step.finish();
+    const StepObstacle& o = *s.step;
+    check_step_clear(step, {o.distance, o.distance + o.depth, -o.width / 2, o.width / 2},
+                     s.terrain);
   }
-  s.terrain = read_terrain(m);
   m.finish();
 }
 

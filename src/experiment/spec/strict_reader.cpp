@@ -412,6 +412,31 @@ YAML::Node load_yaml_file(const std::string& path) {
       read_file_bounded(path, "the file", kMaxYamlBytes, "not a scenario or experiment"), path);
 }
 
+namespace {
+
+// the item "name[i]" of a map's list, or a one-line error naming the --set argument
+YAML::Node list_item(YAML::Node& map, const std::string& part, size_t open,
+                     const std::string& arg) {
+  const std::string name = part.substr(0, open);
+  const size_t close = part.find(']', open);
+  const std::string digits = part.substr(open + 1, close == std::string::npos ? 0 : close - open - 1);
+  if (close != part.size() - 1 || digits.empty() || digits.size() > 6 ||
+      digits.find_first_not_of("0123456789") != std::string::npos)
+    throw Error("--set " + arg + ": error: '" + part + "' must be NAME[INDEX]");
+  const size_t index = std::stoul(digits);
+  YAML::Node list = map[name];
+  if (!list.IsSequence())
+    throw Error("--set " + arg + ": error: '" + name + "' is not a list in this scenario");
+  if (index >= list.size())
+    throw Error("--set " + arg + ": error: '" + name + "' has " + std::to_string(list.size()) +
+                " items (indices 0.." + std::to_string(list.size() - 1) + ")");
+  YAML::Node item = list[index];
+  if (!item.IsMap()) throw Error("--set " + arg + ": error: '" + part + "' is not a mapping");
+  return item;
+}
+
+}  // namespace
+
 void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides) {
   for (const auto& o : overrides) {
     const auto eq = o.find('=');
@@ -429,9 +454,15 @@ void apply_overrides(YAML::Node& root, const std::vector<std::string>& overrides
     std::vector<std::string> parts;
     std::stringstream ss(key);
     for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
-    // walk down by copies of the handles (yaml-cpp nodes are references)
+    // walk down by copies of the handles (yaml-cpp nodes are references); "name[i]" is the
+    // i-th item of a list that must already be there (a terrain piece: world.terrain[0].rise)
     std::vector<YAML::Node> chain{root};
     for (size_t i = 0; i + 1 < parts.size(); ++i) {
+      const size_t open = parts[i].find('[');
+      if (open != std::string::npos) {
+        chain.push_back(list_item(chain.back(), parts[i], open, o));
+        continue;
+      }
       YAML::Node next = chain.back()[parts[i]];
       if (next && !next.IsNull() && !next.IsMap())
         throw Error("--set " + o + ": error: '" + parts[i] + "' is not a mapping");

@@ -132,6 +132,17 @@ void check_overlaps(const std::vector<TerrainPiece>& pieces, const std::vector<S
 
 }  // namespace
 
+void check_step_clear(const StrictMap& step_map, const Footprint& step,
+                      const std::vector<TerrainPiece>& pieces) {
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    if (std::holds_alternative<BoxPiece>(pieces[i].shape)) continue;
+    if (!overlap(step, piece_footprint(pieces[i].shape))) continue;
+    step_map.fail("distance", "puts the step onto the ground of world.terrain[" +
+                                  std::to_string(i) + "] (" + piece_type(pieces[i].shape) +
+                                  "): the step and the ground pieces must not overlap");
+  }
+}
+
 std::vector<TerrainPiece> read_terrain(const StrictMap& world) {
   std::vector<TerrainPiece> pieces;
   std::vector<StrictMap> maps;
