@@ -13,7 +13,7 @@
 
 namespace amosclimb {
 
-enum class KeyType { kNumber, kInteger, kBoolean, kText, kChoice, kVec3 };
+enum class KeyType { kNumber, kInteger, kBoolean, kText, kChoice, kVec3, kMap };
 using KeyValue = std::variant<double, int, bool, std::string, Vec3>;
 
 constexpr double kNoLimit = std::numeric_limits<double>::infinity();

@@ -47,6 +47,9 @@ nlohmann::json leaf_schema(const ScenarioKey& r, const Scenario& d) {
     case KeyType::kChoice:
       j["enum"] = r.choices;
       break;
+    case KeyType::kMap:
+      j["type"] = "object";
+      break;
     case KeyType::kVec3:
       j["type"] = "array";
       j["minItems"] = 3;

@@ -123,7 +123,7 @@ std::vector<ScenarioKey> locomotion_rows() {
       by_hand<S>("controller.state_dir", KeyType::kText, "path", {},
                  "a directory a learning controller keeps across trials (context.state_dir); '' "
                  "none"),
-      by_hand<S>("controller.params", KeyType::kText, "-", {},
+      by_hand<S>("controller.params", KeyType::kMap, "-", {},
                  "the chosen controller's own parameters, checked against the schema it declares "
                  "(docs/guide/controllers.md)"),
       number<S>("controller.rate_hz", "Hz", closed(1, 1000),

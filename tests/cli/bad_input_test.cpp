@@ -139,7 +139,7 @@ const BadInput kCases[] = {
      "[*h,*h,*h,*h,*h,*h,*h,*h,*h]\n",
      "sweep {D}/f.yaml --out {D}/out", "error: aliases expand to more than 100000 nodes"},
     {"settle_huge", "outcome: {settle_s: 1e7}\n", "run {D}/f.yaml",
-     "{D}/f.yaml:1:21: error: 'outcome.settle_s' must be at most 60 s"},
+     "{D}/f.yaml:1:21: error: 'outcome.settle_s' must be 0..60 s"},
     {"scenario_directory", "duration: 1\n", "run {D}",
      "error: cannot open the scenario file: it is a directory"},
     {"variant_scenario_missing",

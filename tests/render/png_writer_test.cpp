@@ -64,7 +64,7 @@ TEST(PngWriter, UnwritablePathIsAnError) {
     write_png(gradient(4, 4), "/nonexistent_dir/x.png");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent_dir/x.png.tmp: error: cannot write", 0), 0u)
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent_dir/x.png: error: cannot write the file (No such file", 0), 0u)
         << e.what();
   }
 }

@@ -43,6 +43,8 @@ void read_row(StrictMap& m, const std::string& key, const ScenarioKey& row, Scen
     case KeyType::kChoice:
       row.set(s, m.choice(key, std::get<std::string>(fallback), row.choices));
       return;
+    case KeyType::kMap:  // always read by hand
+      return;
     case KeyType::kVec3: {
       const Vec3 v = m.vec3(key, std::get<Vec3>(fallback));
       for (int i = 0; i < 3; ++i) check(m, key, row, v[i]);
