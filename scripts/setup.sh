@@ -7,7 +7,8 @@ cd "$(dirname "$0")/.."
 
 packages=(cmake g++ make pkg-config libode-dev libeigen3-dev liburdfdom-dev liburdfdom-tools
   libtinyxml-dev libyaml-cpp-dev libosmesa6-dev libgtest-dev libcli11-dev nlohmann-json3-dev
-  libfmt-dev libpng-dev libdeflate-dev libmujoco-dev python3 python3-matplotlib)
+  libfmt-dev libpng-dev libdeflate-dev libmujoco-dev python3 python3-matplotlib
+  python3-dev python3-pybind11 python3-pytest python3-pandas)
 for option in "$@"; do
   case $option in
     --with-slurm) packages+=(slurmctld slurmd slurm-client munge) ;;
