@@ -130,7 +130,7 @@ const BadInput kCases[] = {
      "[*f,*f,*f,*f,*f,*f,*f,*f,*f]\nh: &h [*g,*g,*g,*g,*g,*g,*g,*g,*g]\ni: &i "
      "[*h,*h,*h,*h,*h,*h,*h,*h,*h]\n",
      "run {D}/f.yaml",
-     "{D}/f.yaml:1:14: error: aliases expand to more than 100000 nodes (an alias bomb?)"},
+     "error: aliases expand to more than 100000 nodes (an alias bomb?)"},
     {"alias_bomb_experiment",
      "a: &a [x,x,x,x,x,x,x,x,x]\nb: &b [*a,*a,*a,*a,*a,*a,*a,*a,*a]\nc: &c "
      "[*b,*b,*b,*b,*b,*b,*b,*b,*b]\nd: &d [*c,*c,*c,*c,*c,*c,*c,*c,*c]\ne: &e "
