@@ -21,6 +21,12 @@ function(amosclimb_label_discovered target)
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${script})
 endfunction()
 
+# test code compiles without optimisation, whatever the build type: it checks, the library it
+# calls does the work (and keeps the build's flags). a quarter less CPU for the tests' build
+function(amosclimb_test_code target)
+  target_compile_options(${target} PRIVATE -O0)
+endfunction()
+
 # the shared support files (paths, scenes, recorded traces, golden files), compiled once
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(amosclimb_test_support STATIC ${support_sources})
@@ -32,6 +38,7 @@ target_compile_definitions(amosclimb_test_support PUBLIC
 target_link_libraries(amosclimb_test_support PUBLIC amosclimb_core GTest::gtest
                       nlohmann_json::nlohmann_json)
 amosclimb_warnings(amosclimb_test_support)
+amosclimb_test_code(amosclimb_test_support)
 
 # a test binary with the shared support files
 function(amosclimb_test_binary target)
@@ -42,6 +49,7 @@ function(amosclimb_test_binary target)
   endif()
   add_dependencies(${target} amosclimb)
   amosclimb_warnings(${target})
+  amosclimb_test_code(${target})
 endfunction()
 
 # labels: unit (no physics beyond a few steps: the fast stage), physics (short simulations),
@@ -163,6 +171,7 @@ foreach(target urdf scenario set experiment record baseline trial_ode trial_mujo
   target_compile_definitions(fuzz_replay_${target} PRIVATE
     AMOSCLIMB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   amosclimb_warnings(fuzz_replay_${target})
+  amosclimb_test_code(fuzz_replay_${target})
   set(inputs ${CMAKE_SOURCE_DIR}/models/amos2/amos2.urdf)
   if(IS_DIRECTORY ${fuzz_dir}/regressions/${target})
     list(APPEND inputs ${fuzz_dir}/regressions/${target})
