@@ -1,6 +1,7 @@
 // the adaptive controller: the paper's reactive network plus ICO learning of the climbing onset
 // (Goldschmidt et al. 2014). The learned weight is kept in controller.state_dir/weights.json,
 // read at reset and written whenever it changes, so a learning run carries it from trial to trial.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -74,6 +75,26 @@ std::string weights_path(const std::string& state_dir) {
   return (fs::path(state_dir) / "weights.json").string();
 }
 
+// a state directory with files but no weights.json (a learning.start under another name) is
+// refused: read as empty, the run would start at initial_weight without a word
+void check_state_dir(const std::string& state_dir) {
+  std::error_code ec;
+  if (state_dir.empty() || !fs::is_directory(state_dir, ec)) return;
+  std::vector<std::string> others;
+  for (const auto& e : fs::directory_iterator(state_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name == "weights.json") return;
+    if (name != "weights.json.tmp") others.push_back(name);
+  }
+  if (others.empty()) return;
+  std::sort(others.begin(), others.end());
+  std::string list;
+  for (const std::string& n : others) list += (list.empty() ? "" : ", ") + n;
+  throw Error(state_dir + ": error: holds " + list +
+              " but no weights.json; the adaptive controller reads its weights from "
+              "weights.json (name a learning.start file so)");
+}
+
 StoredWeights read_weights(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw Error(path + ": error: cannot read the weights file");
@@ -140,6 +161,7 @@ class AdaptiveController : public sdk::Controller {
     ico_ = IcoLearner(c);
     grip_ = TrunkGrip(grip_config(own), context.control_rate_hz);
     reflex_weight_ = c.reflex_weight;
+    check_state_dir(context.state_dir);
     path_ = context.state_dir.empty() ? "" : weights_path(context.state_dir);
     stored_ = {c.initial_weight, c.initial_weight, 0};
     if (!path_.empty() && fs::exists(path_)) stored_ = read_weights(path_);

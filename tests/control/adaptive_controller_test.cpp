@@ -105,6 +105,27 @@ TEST(AdaptiveController, RefusesAWeightsFileOfAnotherControllerOrMalformed) {
   EXPECT_THROW(c->reset(1, context({}, dir.path.string())), Error);
 }
 
+// weights under another name would be read as none, a silent start from initial_weight
+TEST(AdaptiveController, RefusesAStateDirWithoutWeightsJsonButOtherFiles) {
+  TempDir dir;
+  fs::create_directories(dir.path);
+  std::ofstream(dir.path / "my_weights.json")
+      << R"({"controller": "adaptive", "format": 1, "rho_cs": 0.5})";
+  auto c = make_controller(adaptive());
+  try {
+    c->reset(1, context({}, dir.path.string()));
+    FAIL() << "started without the weights";
+  } catch (const Error& e) {
+    EXPECT_EQ(std::string(e.what()),
+              dir.path.string() +
+                  ": error: holds my_weights.json but no weights.json; the "
+                  "adaptive controller reads its weights from weights.json (name a learning.start "
+                  "file so)");
+  }
+  fs::rename(dir.path / "my_weights.json", dir.path / "weights.json");
+  EXPECT_NO_THROW(c->reset(1, context({}, dir.path.string())));
+}
+
 TEST(AdaptiveController, DeclaresItsParametersWithUnitsAndRanges) {
   const auto params = controller_params(adaptive());
   ASSERT_FALSE(params.empty());

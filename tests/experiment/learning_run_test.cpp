@@ -135,6 +135,11 @@ TEST_F(LearningRunTest, BadLearningKeysAreRefusedWithTheirLine) {
   const std::string err = refused("learning: {trials_per_run: 2, start: other/weights.json}");
   EXPECT_NE(err.find("is refused by controller 'adaptive'"), std::string::npos) << err;
   EXPECT_NE(err.find("not 'adaptive'"), std::string::npos) << err;
+  // weights under another name would be read as none (a run from initial_weight): refused
+  test::write_file(dir_ + "/other/learned.json",
+                   R"({"controller": "adaptive", "format": 1, "rho_cs": 0.5})");
+  const std::string misnamed = refused("learning: {trials_per_run: 2, start: other/learned.json}");
+  EXPECT_NE(misnamed.find("holds learned.json but no weights.json"), std::string::npos) << misnamed;
   EXPECT_FALSE(fs::exists(dir_ + "/bad/trials")) << "a trial ran";
 }
 
