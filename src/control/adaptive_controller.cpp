@@ -14,6 +14,7 @@
 #include "amosclimb/control/rear_stage.hpp"
 #include "amosclimb/control/trunk_grip.hpp"
 #include "amosclimb/core/error.hpp"
+#include "param_table.hpp"
 #include "reactive_network.hpp"
 
 namespace fs = std::filesystem;
@@ -24,32 +25,58 @@ namespace {
 constexpr const char* kName = "adaptive";
 constexpr int kFormat = 1;
 
-enum AdaptiveParam {
-  kLearningRate,
-  kInitialWeight,
-  kMaxWeight,
-  kReflexWeight,
-  kCsOn,
-  kCsFull,
-  kUcsOn,
-  kLowpass,
-  kLearn,
-  kTrunkGrip,
-  kGripHold,
-  kParamCount
-};
+// the learner's parameters, then the grip's: controller.params' first entries
+const std::vector<ParamRow<IcoConfig>>& ico_rows() {
+  using C = IcoConfig;
+  const C d;
+  static const std::vector<ParamRow<C>> rows = {
+      {{"learning_rate", d.learning_rate, 0.0, 10.0, "-",
+        "mu: rho_cs gained per unit rise of the reflex input at full predictive input"},
+       &C::learning_rate},
+      {{"initial_weight", d.initial_weight, 0.0, 10.0, "-",
+        "rho_cs when controller.state_dir holds no weights.json"},
+       &C::initial_weight},
+      {{"max_weight", d.max_weight, 0.0, 10.0, "-", "rho_cs is clamped to [0, max_weight]"},
+       &C::max_weight},
+      {{"reflex_weight", d.reflex_weight, 0.0, 10.0, "-",
+        "rho_ucs, the reflex input's fixed weight"},
+       &C::reflex_weight},
+      {{"cs_on_us", d.cs_on, 0.0, 1.0, "-",
+        "us reading where the predictive input starts (0.10: 36 cm)"},
+       &C::cs_on},
+      {{"cs_full_us", d.cs_full, 0.0, 1.0, "-",
+        "us reading where the predictive input is full (0.35: 26 cm)"},
+       &C::cs_full},
+      {{"ucs_on_us", d.ucs_on, 0.0, 1.0, "-",
+        "us reading where the reflex input starts (0.75: 10 cm)"},
+       &C::ucs_on},
+      {{"us_lowpass", d.lowpass, 0.0, 0.99, "-", "per-step smoothing of the us reading"},
+       &C::lowpass},
+      {{"learn", 1.0, 0.0, 1.0, "-", "1 learns online, 0 uses the weight unchanged"},
+       nullptr,
+       &C::learn},
+  };
+  return rows;
+}
+
+const std::vector<ParamRow<TrunkGripConfig>>& grip_rows() {
+  using C = TrunkGripConfig;
+  const C d;
+  static const std::vector<ParamRow<C>> rows = {
+      {{"trunk_grip", 1.0, 0.0, 1.0, "-",
+        "1 grips with the trunk underside (world.trunk_material) while the backbone climbs, "
+        "0 never grips"},
+       nullptr,
+       &C::enabled},
+      {{"grip_hold_s", d.hold_s, 0.0, 60.0, "s",
+        "the grip is kept this long after the backbone's last climbing behaviour"},
+       &C::hold_s},
+  };
+  return rows;
+}
 
 IcoConfig ico_config(const std::vector<double>& p) {
-  IcoConfig c;
-  c.learning_rate = p[kLearningRate];
-  c.initial_weight = p[kInitialWeight];
-  c.max_weight = p[kMaxWeight];
-  c.reflex_weight = p[kReflexWeight];
-  c.cs_on = p[kCsOn];
-  c.cs_full = p[kCsFull];
-  c.ucs_on = p[kUcsOn];
-  c.lowpass = p[kLowpass];
-  c.learn = p[kLearn] > 0.5;
+  const IcoConfig c = read_params(ico_rows(), p, "adaptive");
   if (!(c.cs_on < c.cs_full && c.ucs_on < 1.0))
     throw Error("controller.params: cs_on_us < cs_full_us and ucs_on_us < 1 are required");
   if (c.initial_weight > c.max_weight)
@@ -57,11 +84,11 @@ IcoConfig ico_config(const std::vector<double>& p) {
   return c;
 }
 
-TrunkGripConfig grip_config(const std::vector<double>& p) {
-  TrunkGripConfig c;
-  c.enabled = p[kTrunkGrip] > 0.5;
-  c.hold_s = p[kGripHold];
-  return c;
+// the next n values of the controller's params
+std::vector<double> take(const std::vector<double>& p, std::size_t& at, std::size_t n) {
+  const auto first = p.begin() + static_cast<std::ptrdiff_t>(at);
+  at += n;
+  return {first, first + static_cast<std::ptrdiff_t>(n)};
 }
 
 // the stored weights: what a learning run carries from trial to trial
@@ -142,24 +169,24 @@ class AdaptiveController : public sdk::Controller {
       : network_(c), ico_(IcoConfig{}), grip_(TrunkGripConfig{}, c.rate_hz) {}
 
   void reset(std::uint64_t, const sdk::Context& context) override {
-    // controller.params: the ico learner's and the grip's, the rear stage's, the backbone
+    // controller.params: the ico learner's, the grip's, the rear stage's, the backbone
     // amplitude's
-    const std::size_t rear_count = rear_stage_params().size();
-    const std::size_t total = kParamCount + rear_count + backbone_amplitude_params().size();
-    if (context.params.size() != total)
-      throw Error("adaptive: expected " + std::to_string(total) + " parameters, got " +
-                  std::to_string(context.params.size()));
-    const auto split = context.params.begin() + kParamCount;
-    const auto rear_end = split + static_cast<std::ptrdiff_t>(rear_count);
-    const std::vector<double> own(context.params.begin(), split);
-    const IcoConfig c = ico_config(own);
-    rear_config_ = rear_stage_config({split, rear_end});
+    const std::vector<double>& p = context.params;
+    if (p.size() != adaptive_params().size())
+      throw Error("adaptive: expected " + std::to_string(adaptive_params().size()) +
+                  " parameters, got " + std::to_string(p.size()));
+    std::size_t at = 0;
+    const IcoConfig c = ico_config(take(p, at, ico_rows().size()));
+    const TrunkGripConfig grip =
+        read_params(grip_rows(), take(p, at, grip_rows().size()), "adaptive");
+    rear_config_ = rear_stage_config(take(p, at, rear_stage_params().size()));
     rear_ = RearStageDetector(rear_config_, context.control_rate_hz);
-    amplitude_ = BackboneAmplitude(backbone_amplitude_config({rear_end, context.params.end()}),
-                                   context.control_rate_hz, context.joint_upper[kBackbone]);
+    amplitude_ = BackboneAmplitude(
+        backbone_amplitude_config(take(p, at, backbone_amplitude_params().size())),
+        context.control_rate_hz, context.joint_upper[kBackbone]);
     network_.reset();
     ico_ = IcoLearner(c);
-    grip_ = TrunkGrip(grip_config(own), context.control_rate_hz);
+    grip_ = TrunkGrip(grip, context.control_rate_hz);
     reflex_weight_ = c.reflex_weight;
     check_state_dir(context.state_dir);
     path_ = context.state_dir.empty() ? "" : weights_path(context.state_dir);
@@ -222,37 +249,11 @@ class AdaptiveController : public sdk::Controller {
 };
 
 // the ico learner's and the grip's parameters, the first of controller.params
-std::vector<sdk::ParamSpec> own_params() {
-  const IcoConfig d;
-  const TrunkGripConfig g;
-  return {
-      {"learning_rate", d.learning_rate, 0.0, 10.0, "-",
-       "mu: rho_cs gained per unit rise of the reflex input at full predictive input"},
-      {"initial_weight", d.initial_weight, 0.0, 10.0, "-",
-       "rho_cs when controller.state_dir holds no weights.json"},
-      {"max_weight", d.max_weight, 0.0, 10.0, "-", "rho_cs is clamped to [0, max_weight]"},
-      {"reflex_weight", d.reflex_weight, 0.0, 10.0, "-",
-       "rho_ucs, the reflex input's fixed weight"},
-      {"cs_on_us", d.cs_on, 0.0, 1.0, "-",
-       "us reading where the predictive input starts (0.10: 36 cm)"},
-      {"cs_full_us", d.cs_full, 0.0, 1.0, "-",
-       "us reading where the predictive input is full (0.35: 26 cm)"},
-      {"ucs_on_us", d.ucs_on, 0.0, 1.0, "-",
-       "us reading where the reflex input starts (0.75: 10 cm)"},
-      {"us_lowpass", d.lowpass, 0.0, 0.99, "-", "per-step smoothing of the us reading"},
-      {"learn", 1.0, 0.0, 1.0, "-", "1 learns online, 0 uses the weight unchanged"},
-      {"trunk_grip", 1.0, 0.0, 1.0, "-",
-       "1 grips with the trunk underside (world.trunk_material) while the backbone climbs, "
-       "0 never grips"},
-      {"grip_hold_s", g.hold_s, 0.0, 60.0, "s",
-       "the grip is kept this long after the backbone's last climbing behaviour"},
-  };
-}
-
 }  // namespace
 
 std::vector<sdk::ParamSpec> adaptive_params() {
-  std::vector<sdk::ParamSpec> p = own_params();
+  std::vector<sdk::ParamSpec> p = param_specs(ico_rows());
+  for (auto& g : param_specs(grip_rows())) p.push_back(std::move(g));
   for (auto& r : rear_stage_params()) p.push_back(std::move(r));
   for (auto& b : backbone_amplitude_params()) p.push_back(std::move(b));
   return p;

@@ -4,48 +4,50 @@
 #include <cmath>
 
 #include "amosclimb/core/error.hpp"
+#include "param_table.hpp"
 
 namespace amosclimb {
 namespace {
 
 constexpr double kRadPerDeg = M_PI / 180.0;
 
-enum AmplitudeParam { kOn, kRise, kRelax, kMax, kUsNear, kTopMargin, kAmplitudeParamCount };
+const std::vector<ParamRow<BackboneAmplitudeConfig>>& amplitude_rows() {
+  using C = BackboneAmplitudeConfig;
+  const C d;
+  static const std::vector<ParamRow<C>> rows = {
+      // off by default: on held-out 16-17 cm steps it lost climbs
+      // (docs/studies/backbone_amplitude.md)
+      {{"bj_adapt", 0.0, 0.0, 1.0, "-",
+        "1 adapts the backbone's upward amplitude while the front is blocked, 0 off (default)"},
+       nullptr,
+       &C::enabled},
+      {{"bj_rise_deg_s", d.rise_deg_s, 0.0, 20.0, "deg/s",
+        "backbone amplitude gained per second while the front is blocked"},
+       &C::rise_deg_s},
+      {{"bj_relax_s", d.relax_s, 0.1, 600.0, "s",
+        "time constant of the amplitude's return to 30 deg once the backbone is down"},
+       &C::relax_s},
+      {{"bj_max_deg", d.max_deg, 30.0, 45.0, "deg",
+        "the amplitude's ceiling (the joint's upper limit, 45 deg, caps it too)"},
+       &C::max_deg},
+      {{"bj_us_near", d.us_near, 0.0, 1.0, "-",
+        "low-passed us reading of a face still close ahead (0.75: 10 cm)"},
+       &C::us_near},
+      {{"bj_top_margin_deg", d.top_margin_deg, 0.0, 15.0, "deg",
+        "the backbone's joint sensor within this of its command counts as at the top"},
+       &C::top_margin_deg},
+  };
+  return rows;
+}
 
 }  // namespace
 
 std::vector<sdk::ParamSpec> backbone_amplitude_params() {
-  const BackboneAmplitudeConfig d;
-  return {
-      // off by default: on held-out 16-17 cm steps it lost climbs
-      // (docs/studies/backbone_amplitude.md)
-      {"bj_adapt", 0.0, 0.0, 1.0, "-",
-       "1 adapts the backbone's upward amplitude while the front is blocked, 0 off (default)"},
-      {"bj_rise_deg_s", d.rise_deg_s, 0.0, 20.0, "deg/s",
-       "backbone amplitude gained per second while the front is blocked"},
-      {"bj_relax_s", d.relax_s, 0.1, 600.0, "s",
-       "time constant of the amplitude's return to 30 deg once the backbone is down"},
-      {"bj_max_deg", d.max_deg, 30.0, 45.0, "deg",
-       "the amplitude's ceiling (the joint's upper limit, 45 deg, caps it too)"},
-      {"bj_us_near", d.us_near, 0.0, 1.0, "-",
-       "low-passed us reading of a face still close ahead (0.75: 10 cm)"},
-      {"bj_top_margin_deg", d.top_margin_deg, 0.0, 15.0, "deg",
-       "the backbone's joint sensor within this of its command counts as at the top"},
-  };
+  return param_specs(amplitude_rows());
 }
 
 BackboneAmplitudeConfig backbone_amplitude_config(const std::vector<double>& p) {
-  if (p.size() != kAmplitudeParamCount)
-    throw Error("backbone amplitude: expected " + std::to_string(kAmplitudeParamCount) +
-                " parameters, got " + std::to_string(p.size()));
-  BackboneAmplitudeConfig c;
-  c.enabled = p[kOn] > 0.5;
-  c.rise_deg_s = p[kRise];
-  c.relax_s = p[kRelax];
-  c.max_deg = p[kMax];
-  c.us_near = p[kUsNear];
-  c.top_margin_deg = p[kTopMargin];
-  return c;
+  return read_params(amplitude_rows(), p, "backbone amplitude");
 }
 
 BackboneAmplitude::BackboneAmplitude(const BackboneAmplitudeConfig& c, double control_rate_hz,

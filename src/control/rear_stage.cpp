@@ -4,23 +4,12 @@
 #include <cmath>
 
 #include "amosclimb/core/error.hpp"
+#include "param_table.hpp"
 
 namespace amosclimb {
 namespace {
 
 constexpr double kDeg = M_PI / 180.0;
-
-enum RearParam {
-  kOn,
-  kRearedBj,
-  kMemory,
-  kHold,
-  kHindCtr,
-  kHindFti,
-  kHindTc,
-  kMiddleTc,
-  kRearParamCount
-};
 
 bool is_hind(int leg) {
   return leg == kR3 || leg == kL3;
@@ -29,44 +18,47 @@ bool is_middle(int leg) {
   return leg == kR2 || leg == kL2;
 }
 
+const std::vector<ParamRow<RearStageConfig>>& rear_stage_rows() {
+  using C = RearStageConfig;
+  const C d;
+  static const std::vector<ParamRow<C>> rows = {
+      {{"hind_legs", 1.0, 0.0, 1.0, "-",
+        "1 adjusts the hind and middle legs in the rear stage, 0 off"},
+       nullptr,
+       &C::enabled},
+      {{"rear_reared_bj_deg", d.reared_bj_deg, 0.0, 45.0, "deg",
+        "backbone angle (joint sensor) that counts as reared"},
+       &C::reared_bj_deg},
+      {{"rear_memory_s", d.memory_s, 1.0, 600.0, "s",
+        "a rear stage can start this long after the backbone was last reared"},
+       &C::memory_s},
+      {{"rear_hold_s", d.hold_s, 0.0, 60.0, "s",
+        "the stage stays on this long after its condition last held"},
+       &C::hold_s},
+      {{"hind_ctr_deg", d.hind_ctr_deg, -90.0, 90.0, "deg",
+        "hind CTr target added in stance during the stage (- down: depression)"},
+       &C::hind_ctr_deg},
+      {{"hind_fti_deg", d.hind_fti_deg, -90.0, 90.0, "deg",
+        "hind FTi target added in stance during the stage (+ up: extension)"},
+       &C::hind_fti_deg},
+      {{"hind_tc_deg", d.hind_tc_deg, -60.0, 60.0, "deg",
+        "hind TC target added during the stage (- backward)"},
+       &C::hind_tc_deg},
+      {{"middle_tc_deg", d.middle_tc_deg, -60.0, 60.0, "deg",
+        "middle TC target added during the stage (+ forward: reach onto the top)"},
+       &C::middle_tc_deg},
+  };
+  return rows;
+}
+
 }  // namespace
 
 std::vector<sdk::ParamSpec> rear_stage_params() {
-  const RearStageConfig d;
-  return {
-      {"hind_legs", 1.0, 0.0, 1.0, "-",
-       "1 adjusts the hind and middle legs in the rear stage, 0 off"},
-      {"rear_reared_bj_deg", d.reared_bj_deg, 0.0, 45.0, "deg",
-       "backbone angle (joint sensor) that counts as reared"},
-      {"rear_memory_s", d.memory_s, 1.0, 600.0, "s",
-       "a rear stage can start this long after the backbone was last reared"},
-      {"rear_hold_s", d.hold_s, 0.0, 60.0, "s",
-       "the stage stays on this long after its condition last held"},
-      {"hind_ctr_deg", d.hind_ctr_deg, -90.0, 90.0, "deg",
-       "hind CTr target added in stance during the stage (- down: depression)"},
-      {"hind_fti_deg", d.hind_fti_deg, -90.0, 90.0, "deg",
-       "hind FTi target added in stance during the stage (+ up: extension)"},
-      {"hind_tc_deg", d.hind_tc_deg, -60.0, 60.0, "deg",
-       "hind TC target added during the stage (- backward)"},
-      {"middle_tc_deg", d.middle_tc_deg, -60.0, 60.0, "deg",
-       "middle TC target added during the stage (+ forward: reach onto the top)"},
-  };
+  return param_specs(rear_stage_rows());
 }
 
 RearStageConfig rear_stage_config(const std::vector<double>& p) {
-  if (p.size() != kRearParamCount)
-    throw Error("rear stage: expected " + std::to_string(kRearParamCount) + " parameters, got " +
-                std::to_string(p.size()));
-  RearStageConfig c;
-  c.enabled = p[kOn] > 0.5;
-  c.reared_bj_deg = p[kRearedBj];
-  c.memory_s = p[kMemory];
-  c.hold_s = p[kHold];
-  c.hind_ctr_deg = p[kHindCtr];
-  c.hind_fti_deg = p[kHindFti];
-  c.hind_tc_deg = p[kHindTc];
-  c.middle_tc_deg = p[kMiddleTc];
-  return c;
+  return read_params(rear_stage_rows(), p, "rear stage");
 }
 
 RearStageDetector::RearStageDetector(const RearStageConfig& c, double control_rate_hz)
