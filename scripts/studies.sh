@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|steps|terrain|figures|tuning|adaptive|hindlegs|extensions|gaits|trunk|footcontact|bjamp ...]
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|steps|terrain|figures|tuning|adaptive|hindlegs|extensions|gaits|trunk|footcontact|bjamp|passes ...]
 # (default: all but tuning, the probes that chose the bjc settings)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
@@ -64,6 +64,18 @@ for study in "${studies[@]}"; do
       sweep paper_sweep
       keep paper_sweep out/paper_sweep
       cp out/paper_sweep.txt "$results/paper_sweep_table.txt" ;;
+    passes)
+      # the paper sweep and the robustness study with 32 friction passes (the key's most),
+      # beside the default 8 on the same seeds (docs/studies/friction_passes.md)
+      [[ -f out/paper_sweep/summary.json ]] || sweep paper_sweep
+      sweep_with paper_sweep paper_sweep_passes32 world.ode.friction_passes=32
+      keep paper_sweep_passes32 out/paper_sweep_passes32
+      "$bin" compare out/paper_sweep out/paper_sweep_passes32 \
+        | tee "$results/paper_sweep_passes32_compare.txt"
+      /usr/bin/python3 scripts/paired_table.py passes8=out/paper_sweep \
+        passes32=out/paper_sweep_passes32 | tee "$results/paper_sweep_passes32_paired.md"
+      sweep_with robustness robustness_passes32 world.ode.friction_passes=32
+      keep robustness_passes32 out/robustness_passes32 ;;
     footcontact)
       # the feet's loads walking flat (which chose the comparator's loads), then the paper
       # sweep under the comparator beside the default threshold (docs/design/foot-contact.md)
