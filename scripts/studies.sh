@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # runs the shipped studies and refreshes their committed results under experiments/results/:
 # the paper sweep, the ablation, the limit search and the randomised sweep (with its compare).
-# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|steps|terrain|figures|tuning|adaptive|hindlegs|extensions|gaits|trunk|footcontact|bjamp|passes ...]
+# usage: scripts/studies.sh [paper|ablation|limit|randomised|robustness|engines|steps|terrain|figures|tuning|adaptive|hindlegs|extensions|gaits|trunk|footcontact|bjamp|passes|walks ...]
 # (default: all but tuning, the probes that chose the bjc settings)
 # expects a Release build in build/ (scripts/setup.sh makes one)
 set -euo pipefail
@@ -76,6 +76,11 @@ for study in "${studies[@]}"; do
         passes32=out/paper_sweep_passes32 | tee "$results/paper_sweep_passes32_paired.md"
       sweep_with robustness robustness_passes32 world.ode.friction_passes=32
       keep robustness_passes32 out/robustness_passes32 ;;
+    walks)
+      # the flat walk's heading: both engines, three ode step sizes (docs/studies/walk_heading.md)
+      sweep walk_heading
+      keep walk_heading out/walk_heading
+      /usr/bin/python3 scripts/walk_table.py out/walk_heading | tee "$results/walk_heading.md" ;;
     footcontact)
       # the feet's loads walking flat (which chose the comparator's loads), then the paper
       # sweep under the comparator beside the default threshold (docs/design/foot-contact.md)
